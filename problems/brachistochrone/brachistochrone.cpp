@@ -67,6 +67,8 @@ TrajectoryProblem makeProblem() {
   p.param_unit = "m";
   p.param_display_scale = 1.0;
   p.initial_guess = &initialGuess;
+  p.exact_objective = std::sqrt(kPi * kDistance / kGravity);  // see brachistochrone.h
+  p.exact_objective_source = "cycloid to its lowest point: t* = sqrt(pi D / g)";
   return p;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +57,10 @@ struct TrajectoryProblem {
   std::string headline_unit;            ///< for display only, e.g. "rad"
   std::string param_unit;               ///< for display only, e.g. "g"
   double param_display_scale = 1.0;     ///< SI value times this is shown in param_unit
+  /// The continuous problem's optimal objective where a closed form is known (NaN if not);
+  /// benchmarks measure the discretisation error against it, nothing else reads it.
+  double exact_objective = std::numeric_limits<double>::quiet_NaN();
+  std::string exact_objective_source;   ///< where exact_objective comes from, for reports
   /// A guess for a given number of knots; must not use the answer.
   std::function<Trajectory(int knots)> initial_guess;
 };
