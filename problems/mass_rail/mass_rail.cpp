@@ -1,5 +1,7 @@
 #include "mass_rail/mass_rail.h"
 
+#include <cmath>
+
 #include <memory>
 
 #include "coopt/autodiff_plant.h"
@@ -55,6 +57,8 @@ TrajectoryProblem makeProblem() {
   p.param_unit = "kg";
   p.param_display_scale = 1.0;
   p.initial_guess = &initialGuess;
+  p.exact_objective = 2.0 * std::sqrt(kDistance * kMassLo / kMaxForce);  // see mass_rail.h
+  p.exact_objective_source = "bang-bang, lightest cart: t* = 2 sqrt(d m_lo / F_max)";
   return p;
 }
 
