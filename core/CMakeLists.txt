@@ -4,12 +4,16 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/coopt/version.h 
 add_library(coopt_core SHARED
   src/augmented_plant.cpp
   src/augmented_problem.cpp
+  src/collocated_trajectory.cpp
   src/collocation_options.cpp
   src/design_collocation.cpp
   src/hermite_simpson.cpp
+  src/interval_defect.cpp
+  src/lobatto_defect.cpp
   src/open_loop_verification.cpp
   src/plugin_loader.cpp
   src/problem_registry.cpp
+  src/residual_error.cpp
   src/solution_files.cpp
   src/trajectory.cpp
   src/trajectory_problem.cpp)

@@ -2,7 +2,7 @@
 //   coopt list [--plugin LIB]...
 //   coopt describe NAME [--plugin LIB]...
 //   coopt solve NAME [--plugin LIB]... [--knots K] [--formulation shared|augmented] [--time-steps equal|free]
-//                    [--quadrature trapezoid|simpson] [--out DIR] [--ipopt NAME=VALUE]...
+//                    [--transcription NAME] [--quadrature trapezoid|collocation] [--out DIR] [--ipopt NAME=VALUE]...
 // Exit status: 0 solved and verified, 1 the solver failed, 2 bad input,
 // 3 solved but the re-simulation disagrees with the collocation.
 #include <iostream>
@@ -66,7 +66,7 @@ int describe(const coopt::ProblemRegistry& registry, const std::string& name) {
 struct SolveArgs {
   std::string problem, out = "results";
   int knots = 0;
-  std::string formulation, time_steps, quadrature;  // empty: the problem's default
+  std::string transcription, formulation, time_steps, quadrature;  // empty: the problem's default
   coopt::IpoptOptions ipopt;
   std::vector<std::string> raw;
 };
@@ -83,6 +83,7 @@ int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
     problem = entry->make();
     coopt::CollocationOptions c = problem.defaults;
     if (a.knots > 0) c.knots = a.knots;
+    if (!a.transcription.empty()) c.transcription = coopt::parseTranscription(a.transcription);
     if (!a.formulation.empty()) c.formulation = coopt::parseFormulation(a.formulation);
     if (!a.time_steps.empty()) c.time_steps = coopt::parseTimeSteps(a.time_steps);
     if (!a.quadrature.empty()) c.quadrature = coopt::parseQuadrature(a.quadrature);
@@ -134,12 +135,15 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("problem", a.problem, "problem name (see coopt list)")->required();
   solve_cmd->add_option("--knots", a.knots, "knots K = intervals + 1 (default: the problem's)")
       ->check(CLI::Range(2, 100000));
+  solve_cmd->add_option("--transcription", a.transcription,
+                        "defects per interval: trapezoid, hermite-simpson, lgl3, lgl4 or lgl5 (default: the problem's)")
+      ->check(CLI::IsMember(coopt::transcriptionNames()));
   solve_cmd->add_option("--formulation", a.formulation, "shared alpha block or augmented state (default: the problem's)")
       ->check(CLI::IsMember({"shared", "augmented"}));
   solve_cmd->add_option("--time-steps", a.time_steps, "equal or free per-interval steps (default: the problem's)")
       ->check(CLI::IsMember({"equal", "free"}));
   solve_cmd->add_option("--quadrature", a.quadrature, "running-cost quadrature (default: the problem's)")
-      ->check(CLI::IsMember({"trapezoid", "simpson"}));
+      ->check(CLI::IsMember({"trapezoid", "collocation"}));
   solve_cmd->add_option("--out", a.out, "output directory")->capture_default_str();
   solve_cmd->add_option("--tol", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
   solve_cmd->add_option("--max-iter", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();

@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "coopt/collocated_trajectory.h"
 #include "coopt/design_collocation.h"
+#include "coopt/residual_error.h"
 
 namespace coopt {
 
@@ -43,7 +45,10 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   // Verify failed solves too: how far an unconverged point is from the physics is worth
   // reporting, though it is never written as a result.
   if (!r.trajectory.x.allFinite() || !r.trajectory.u.allFinite()) return out;
-  r.verification = verifyOpenLoop(*problem.plant, r.trajectory, verification);
+  r.max_defect = nlp.maxDefect(out.solver.z.data());
+  const CollocatedTrajectory collocated(problem.plant, r.options.transcription, r.trajectory);
+  r.residual = integratedResidual(collocated);
+  r.verification = verifyOpenLoop(collocated, verification);
   r.headline_error = r.verification.max_state_error(problem.headline_state);
   r.verified = r.verification.finite && r.headline_error <= problem.headline_tolerance;
   return out;

@@ -17,7 +17,7 @@ std::string format(const char* fmt, double v) {
 void printSummary(std::ostream& out, const TrajectoryProblem& problem, const SolveOutcome& o) {
   const SolutionRecord& r = o.record;
   out << "problem       " << r.problem << " (" << r.options.knots << " knots, "
-      << toString(r.options.formulation) << " parameters, " << toString(r.options.time_steps)
+      << toString(r.options.transcription) << ", " << toString(r.options.formulation) << " parameters, " << toString(r.options.time_steps)
       << " steps)\n";
   out << "status        " << r.status << ": " << o.solver.message << "\n";
   out << "iterations    " << r.iterations << " in " << format("%.3f", r.wall_time) << " s (f "
@@ -45,6 +45,14 @@ void printSummary(std::ostream& out, const TrajectoryProblem& problem, const Sol
     out << "param spread  " << format("%.3g", r.param_spread.maxCoeff() * problem.param_display_scale)
         << " " << problem.param_unit << " (largest max - min over knots)\n";
   if (r.verification.max_state_error.size() == 0) return;
+  if (!r.residual.per_interval.empty()) {
+    size_t worst = 0;
+    for (size_t i = 1; i < r.residual.per_interval.size(); ++i)
+      if (r.residual.per_interval[i] > r.residual.per_interval[worst]) worst = i;
+    out << "residual      max " << format("%.3g", r.residual.max) << " (interval " << worst << "), sum "
+        << format("%.3g", r.residual.sum) << " over " << r.residual.per_interval.size()
+        << " intervals; largest defect " << format("%.3g", r.max_defect) << "\n";
+  }
   out << "verification  " << r.headline_state << " max deviation "
       << format("%.3g", r.headline_error) << " " << problem.headline_unit << " (tolerance "
       << format("%.1g", r.headline_tolerance) << "): " << (r.verified ? "PASSED" : "FAILED")

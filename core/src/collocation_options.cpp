@@ -18,8 +18,29 @@ TimeSteps parseTimeSteps(const std::string& text) {
 
 CostQuadrature parseQuadrature(const std::string& text) {
   if (text == "trapezoid") return CostQuadrature::kTrapezoid;
-  if (text == "simpson") return CostQuadrature::kSimpson;
-  throw std::invalid_argument("unknown quadrature '" + text + "' (expected trapezoid or simpson)");
+  if (text == "collocation") return CostQuadrature::kCollocation;
+  throw std::invalid_argument("unknown quadrature '" + text + "' (expected trapezoid or collocation)");
+}
+
+const std::vector<std::string>& transcriptionNames() {
+  static const std::vector<std::string> names = {"trapezoid", "hermite-simpson", "lgl3", "lgl4", "lgl5"};
+  return names;
+}
+
+Transcription parseTranscription(const std::string& text) {
+  const std::vector<std::string>& names = transcriptionNames();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (text == names[i]) return static_cast<Transcription>(i);
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown transcription '" + text + "' (expected one of " + known + ")");
+}
+
+std::string toString(Transcription t) { return transcriptionNames().at(static_cast<size_t>(t)); }
+
+int theoreticalOrder(Transcription t) {
+  static constexpr int kOrders[] = {2, 4, 4, 6, 8};
+  return kOrders[static_cast<size_t>(t)];
 }
 
 std::string toString(ParamFormulation f) {
@@ -27,7 +48,7 @@ std::string toString(ParamFormulation f) {
 }
 std::string toString(TimeSteps s) { return s == TimeSteps::kEqual ? "equal" : "free"; }
 std::string toString(CostQuadrature q) {
-  return q == CostQuadrature::kTrapezoid ? "trapezoid" : "simpson";
+  return q == CostQuadrature::kTrapezoid ? "trapezoid" : "collocation";
 }
 
 }  // namespace coopt

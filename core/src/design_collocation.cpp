@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "coopt/augmented_problem.h"
@@ -27,42 +28,43 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem,
       original_(problem),
       options_(options),
       plant_(problem_.plant),
+      defect_(makeIntervalDefect(options.transcription, *plant_)),
       knots_(options.knots > 0 ? options.knots : problem.defaults.knots),
+      s_(defect_->numNodes()),
+      nodes_((knots_ - 1) * (s_ - 1) + 1),
       nx_(plant_->numStates()),
       nu_(plant_->numInputs()),
       np_(plant_->numParams()),
       base_nx_(problem.plant->numStates()),
       num_steps_(options.time_steps == TimeSteps::kFree ? knots_ - 1 : 1),
-      num_vars_(knots_ * (nx_ + nu_) + np_ + num_steps_),
-      defect_rows_((knots_ - 1) * nx_),
+      num_vars_(nodes_ * (nx_ + nu_) + np_ + num_steps_),
+      defect_rows_((knots_ - 1) * defect_->rows()),
       initial_rows_(problem_.initial.rows()),
-      final_rows_(problem_.final.rows()),
-      defect_(*plant_) {
+      final_rows_(problem_.final.rows()) {
   options_.knots = knots_;
   num_cons_ = defect_rows_ + initial_rows_ + final_rows_ + (num_steps_ > 1 ? 1 : 0);
-  knot_.resize(knots_);
-  for (KnotDynamics& k : knot_) k.resize(*plant_);
-  knot_cost_.assign(knots_, 0.0);
-  knot_cost_grad_.assign(knots_, Eigen::VectorXd::Zero(stride()));
-  interval_jacobian_.setZero(nx_, defect_.jacobianCols());
-  interval_defect_.setZero(nx_);
-  cost_grad_.setZero(stride());
-  midpoint_cost_row_.setZero(defect_.jacobianCols());
+  node_.resize(nodes_);
+  for (NodeDynamics& n : node_) n.resize(*plant_);
+  node_cost_.assign(nodes_, 0.0);
+  node_cost_grad_.assign(nodes_, Eigen::VectorXd::Zero(stride()));
+  interval_jacobian_.setZero(defect_->rows(), defect_->jacobianCols());
+  interval_defect_.setZero(defect_->rows());
+  interval_cost_row_.setZero(defect_->jacobianCols());
   final_grad_.setZero(nx_);
   buildJacobianPattern();
 }
 
 double DesignCollocation::step(const double* z, int interval) const {
-  return z[stepOffset() + (num_steps_ > 1 ? interval : 0)];
+  return z[stepColumn(interval)];
 }
 
 void DesignCollocation::variableBounds(Eigen::Ref<Eigen::VectorXd> lower,
                                        Eigen::Ref<Eigen::VectorXd> upper) const {
-  for (int k = 0; k < knots_; ++k) {
-    lower.segment(knotOffset(k), nx_) = problem_.state_bounds.lower;
-    upper.segment(knotOffset(k), nx_) = problem_.state_bounds.upper;
-    lower.segment(knotOffset(k) + nx_, nu_) = problem_.input_bounds.lower;
-    upper.segment(knotOffset(k) + nx_, nu_) = problem_.input_bounds.upper;
+  for (int n = 0; n < nodes_; ++n) {
+    lower.segment(nodeOffset(n), nx_) = problem_.state_bounds.lower;
+    upper.segment(nodeOffset(n), nx_) = problem_.state_bounds.upper;
+    lower.segment(nodeOffset(n) + nx_, nu_) = problem_.input_bounds.lower;
+    upper.segment(nodeOffset(n) + nx_, nu_) = problem_.input_bounds.upper;
   }
   lower.segment(paramOffset(), np_) = problem_.param_bounds.lower;
   upper.segment(paramOffset(), np_) = problem_.param_bounds.upper;
@@ -94,13 +96,14 @@ void DesignCollocation::buildJacobianPattern() {
     jac_rows_.push_back(r);
     jac_cols_.push_back(c);
   };
-  // Defect i couples knots i and i+1 (adjacent in z), p and its step: a dense block whose
-  // entries are stored row by row in the column order of HermiteSimpsonDefect.
+  // Interval i's defects couple its s nodes (adjacent in z), p and its step: a dense block
+  // whose entries are stored row by row in the column order of IntervalDefect.
+  const int rows = defect_->rows();
   for (int i = 0; i < numIntervals(); ++i)
-    for (int r = 0; r < nx_; ++r) {
-      for (int c = 0; c < 2 * stride(); ++c) add(i * nx_ + r, knotOffset(i) + c);
-      for (int c = 0; c < np_; ++c) add(i * nx_ + r, paramOffset() + c);
-      add(i * nx_ + r, stepOffset() + (num_steps_ > 1 ? i : 0));
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < s_ * stride(); ++c) add(i * rows + r, nodeOffset(firstNode(i)) + c);
+      for (int c = 0; c < np_; ++c) add(i * rows + r, paramOffset() + c);
+      add(i * rows + r, stepColumn(i));
     }
   const auto addBoundary = [&](const LinearKnotConstraint& bc, int row0, int knot) {
     for (int r = 0; r < bc.rows(); ++r)
@@ -113,26 +116,26 @@ void DesignCollocation::buildJacobianPattern() {
     for (int i = 0; i < num_steps_; ++i) add(num_cons_ - 1, stepOffset() + i);
 }
 
-bool DesignCollocation::updateKnots(const double* z, bool with_jacobian) {
+bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
   const bool same = cached_z_.size() == static_cast<size_t>(num_vars_) &&
                     std::equal(cached_z_.begin(), cached_z_.end(), z);
   if (same && (cached_jacobians_ || (cached_values_ && !with_jacobian))) return knots_finite_;
   cached_z_.assign(z, z + num_vars_);
   const double* p = params(z);
   bool finite = true;
-  for (int k = 0; k < knots_; ++k) {
-    const double* x = z + knotOffset(k);
+  for (int n = 0; n < nodes_; ++n) {
+    const double* x = z + nodeOffset(n);
     const double* u = x + nx_;
     if (with_jacobian) {
-      plant_->dynamicsJacobian(x, u, p, knot_[k].f.data(), knot_[k].jacobian);
+      plant_->dynamicsJacobian(x, u, p, node_[n].f.data(), node_[n].jacobian);
       ++knot_jacobian_evals_;
-      finite = finite && knot_[k].jacobian.allFinite();
+      finite = finite && node_[n].jacobian.allFinite();
     } else {
-      plant_->dynamics(x, u, p, knot_[k].f.data());
+      plant_->dynamics(x, u, p, node_[n].f.data());
     }
-    finite = finite && knot_[k].f.allFinite();
+    finite = finite && node_[n].f.allFinite();
     if (problem_.running_cost)
-      knot_cost_[k] = with_jacobian ? problem_.running_cost->gradient(x, u, knot_cost_grad_[k])
+      node_cost_[n] = with_jacobian ? problem_.running_cost->gradient(x, u, node_cost_grad_[n])
                                     : problem_.running_cost->value(x, u);
   }
   cached_values_ = true;
@@ -141,60 +144,44 @@ bool DesignCollocation::updateKnots(const double* z, bool with_jacobian) {
   return finite;
 }
 
-bool DesignCollocation::objective(const double* z, double& value) {
-  const bool simpson = options_.quadrature == CostQuadrature::kSimpson;
-  if (!updateKnots(z, false)) return false;
-  value = 0.0;
-  if (problem_.running_cost) {
-    for (int i = 0; i < numIntervals(); ++i) {
-      const double h = step(z, i);
-      const double* w0 = z + knotOffset(i);
-      const double* w1 = z + knotOffset(i + 1);
-      if (!simpson) {
-        value += 0.5 * h * (knot_cost_[i] + knot_cost_[i + 1]);  // (3.10)
-        continue;
-      }
-      defect_.interpolate(w0, w0 + nx_, w1, w1 + nx_, h, knot_[i], knot_[i + 1], false);
-      const double lc =
-          problem_.running_cost->value(defect_.midpointState().data(), defect_.midpointInput().data());
-      value += h / 6.0 * (knot_cost_[i] + 4.0 * lc + knot_cost_[i + 1]);
-    }
+// The running cost of one interval; with gradient, also its row d/d[w p h].
+double DesignCollocation::intervalCost(const double* z, int i, Eigen::RowVectorXd* gradient) {
+  const int first = firstNode(i), last = first + s_ - 1;
+  const double h = step(z, i);
+  if (options_.quadrature == CostQuadrature::kCollocation)
+    return defect_->runningCost(*problem_.running_cost, z + nodeOffset(first), h, &node_[first],
+                                &node_cost_[first], &node_cost_grad_[first], gradient);
+  // The trapezoid on the knots (3.10), whatever lies between them.
+  if (gradient) {
+    gradient->setZero();
+    gradient->head(stride()) = (0.5 * h) * node_cost_grad_[first].transpose();
+    gradient->segment((s_ - 1) * stride(), stride()) = (0.5 * h) * node_cost_grad_[last].transpose();
+    (*gradient)(gradient->size() - 1) = 0.5 * (node_cost_[first] + node_cost_[last]);
   }
+  return 0.5 * h * (node_cost_[first] + node_cost_[last]);
+}
+
+bool DesignCollocation::objective(const double* z, double& value) {
+  if (!updateNodes(z, false)) return false;
+  value = 0.0;
+  if (problem_.running_cost)
+    for (int i = 0; i < numIntervals(); ++i) value += intervalCost(z, i, nullptr);
   if (problem_.final_cost) value += problem_.final_cost->value(z + knotOffset(knots_ - 1));
   return std::isfinite(value);
 }
 
 bool DesignCollocation::objectiveGradient(const double* z, double* gradient) {
-  const bool simpson = options_.quadrature == CostQuadrature::kSimpson;
-  // Simpson's midpoint depends on the knot Jacobians; the trapezoid needs only l's gradient.
-  if (!updateKnots(z, true)) return false;
+  // The Hermite midpoint depends on the knot Jacobians; the others need only l's gradient.
+  if (!updateNodes(z, true)) return false;
   Eigen::Map<Eigen::VectorXd> grad(gradient, num_vars_);
   grad.setZero();
   if (problem_.running_cost) {
+    const int w = s_ * stride();
     for (int i = 0; i < numIntervals(); ++i) {
-      const double h = step(z, i);
-      const int hcol = stepOffset() + (num_steps_ > 1 ? i : 0);
-      const double* w0 = z + knotOffset(i);
-      const double* w1 = z + knotOffset(i + 1);
-      const double weight = simpson ? h / 6.0 : h / 2.0;
-      grad.segment(knotOffset(i), stride()) += weight * knot_cost_grad_[i];
-      grad.segment(knotOffset(i + 1), stride()) += weight * knot_cost_grad_[i + 1];
-      if (!simpson) {
-        grad(hcol) += 0.5 * (knot_cost_[i] + knot_cost_[i + 1]);
-        continue;
-      }
-      defect_.interpolate(w0, w0 + nx_, w1, w1 + nx_, h, knot_[i], knot_[i + 1], true);
-      const double lc = problem_.running_cost->gradient(
-          defect_.midpointState().data(), defect_.midpointInput().data(), cost_grad_);
-      // d l(c, u_mid)/dw = l_x dc/dw + l_u du_mid/dw, with du_mid/du0 = du_mid/du1 = I/2.
-      Eigen::RowVectorXd& dl = midpoint_cost_row_;
-      dl.noalias() = cost_grad_.head(nx_).transpose() * defect_.midpointStateJacobian();
-      dl.segment(nx_, nu_) += 0.5 * cost_grad_.tail(nu_).transpose();
-      dl.segment(stride() + nx_, nu_) += 0.5 * cost_grad_.tail(nu_).transpose();
-      const double scale = 4.0 * h / 6.0;
-      grad.segment(knotOffset(i), 2 * stride()) += scale * dl.head(2 * stride()).transpose();
-      grad.segment(paramOffset(), np_) += scale * dl.segment(2 * stride(), np_).transpose();
-      grad(hcol) += (knot_cost_[i] + 4.0 * lc + knot_cost_[i + 1]) / 6.0 + scale * dl(dl.size() - 1);
+      intervalCost(z, i, &interval_cost_row_);
+      grad.segment(nodeOffset(firstNode(i)), w) += interval_cost_row_.head(w).transpose();
+      grad.segment(paramOffset(), np_) += interval_cost_row_.segment(w, np_).transpose();
+      grad(stepColumn(i)) += interval_cost_row_(w + np_);
     }
   }
   if (problem_.final_cost) {
@@ -205,14 +192,14 @@ bool DesignCollocation::objectiveGradient(const double* z, double* gradient) {
 }
 
 bool DesignCollocation::constraints(const double* z, double* values) {
-  if (!updateKnots(z, false)) return false;
+  if (!updateNodes(z, false)) return false;
   Eigen::Map<Eigen::VectorXd> g(values, num_cons_);
   const double* p = params(z);
+  const int rows = defect_->rows();
   for (int i = 0; i < numIntervals(); ++i) {
-    const double* w0 = z + knotOffset(i);
-    const double* w1 = z + knotOffset(i + 1);
-    if (!defect_.evaluate(w0, w0 + nx_, w1, w1 + nx_, p, step(z, i), knot_[i], knot_[i + 1],
-                          g.segment(i * nx_, nx_), nullptr))
+    const int first = firstNode(i);
+    if (!defect_->evaluate(z + nodeOffset(first), p, step(z, i), &node_[first],
+                           g.segment(i * rows, rows), nullptr))
       return false;
   }
   const Eigen::Map<const Eigen::VectorXd> x0(z + knotOffset(0), nx_);
@@ -224,16 +211,15 @@ bool DesignCollocation::constraints(const double* z, double* values) {
 }
 
 bool DesignCollocation::jacobianValues(const double* z, double* values) {
-  if (!updateKnots(z, true)) return false;
+  if (!updateNodes(z, true)) return false;
   const double* p = params(z);
   double* out = values;
   for (int i = 0; i < numIntervals(); ++i) {
-    const double* w0 = z + knotOffset(i);
-    const double* w1 = z + knotOffset(i + 1);
-    if (!defect_.evaluate(w0, w0 + nx_, w1, w1 + nx_, p, step(z, i), knot_[i], knot_[i + 1],
-                          interval_defect_, &interval_jacobian_))
+    const int first = firstNode(i);
+    if (!defect_->evaluate(z + nodeOffset(first), p, step(z, i), &node_[first], interval_defect_,
+                           &interval_jacobian_))
       return false;
-    for (int r = 0; r < nx_; ++r)
+    for (int r = 0; r < interval_jacobian_.rows(); ++r)
       for (int c = 0; c < interval_jacobian_.cols(); ++c) *out++ = interval_jacobian_(r, c);
   }
   for (const LinearKnotConstraint* bc : {&problem_.initial, &problem_.final})
@@ -245,44 +231,68 @@ bool DesignCollocation::jacobianValues(const double* z, double* values) {
   return true;
 }
 
+double DesignCollocation::maxDefect(const double* z) {
+  Eigen::VectorXd g(num_cons_);
+  if (!constraints(z, g.data())) return std::numeric_limits<double>::infinity();
+  return defect_rows_ > 0 ? g.head(defect_rows_).cwiseAbs().maxCoeff() : 0.0;
+}
+
 Eigen::VectorXd DesignCollocation::pack(const Trajectory& traj) const {
   const int nx = base_nx_, np = original_.plant->numParams();
-  if (traj.numKnots() != knots_ || traj.x.rows() != knots_ || traj.x.cols() != nx ||
-      traj.u.rows() != knots_ || traj.u.cols() != nu_ || traj.p.size() != np)
+  if (traj.numKnots() != nodes_ || traj.x.rows() != nodes_ || traj.x.cols() != nx ||
+      traj.u.rows() != nodes_ || traj.u.cols() != nu_ || traj.p.size() != np)
     throw std::invalid_argument("problem '" + original_.name + "': trajectory has the wrong shape for " +
-                                std::to_string(knots_) + " knots");
+                                std::to_string(knots_) + " knots (" + std::to_string(nodes_) + " nodes)");
   Eigen::VectorXd z(num_vars_);
   const bool augmented = options_.formulation == ParamFormulation::kAugmented;
-  for (int k = 0; k < knots_; ++k) {
-    z.segment(knotOffset(k), nx) = traj.x.row(k).transpose();
-    if (augmented) z.segment(knotOffset(k) + nx, np) = traj.p;
-    z.segment(knotOffset(k) + nx_, nu_) = traj.u.row(k).transpose();
+  for (int n = 0; n < nodes_; ++n) {
+    z.segment(nodeOffset(n), nx) = traj.x.row(n).transpose();
+    if (augmented) z.segment(nodeOffset(n) + nx, np) = traj.p;
+    z.segment(nodeOffset(n) + nx_, nu_) = traj.u.row(n).transpose();
   }
   if (!augmented) z.segment(paramOffset(), np_) = traj.p;
   if (num_steps_ > 1)
-    for (int i = 0; i < num_steps_; ++i) z(stepOffset() + i) = traj.t(i + 1) - traj.t(i);
+    for (int i = 0; i < num_steps_; ++i) z(stepOffset() + i) = traj.t(firstNode(i + 1)) - traj.t(firstNode(i));
   else
     z(stepOffset()) = traj.duration() / numIntervals();
   return z;
 }
 
+Eigen::VectorXd DesignCollocation::packResampled(const Trajectory& traj) const {
+  if (traj.numKnots() < 2 || traj.x.rows() != traj.numKnots() || traj.u.rows() != traj.numKnots())
+    throw std::invalid_argument("problem '" + original_.name + "': a trajectory to resample needs at least 2 rows");
+  // Node times on this mesh, equal steps over the trajectory's duration.
+  const double t0 = traj.t(0), T = traj.duration();
+  Eigen::VectorXd times(nodes_);
+  for (int i = 0; i < numIntervals(); ++i)
+    for (int j = 0; j < s_; ++j)
+      times(firstNode(i) + j) = t0 + T * (i + defect_->nodes()(j)) / numIntervals();
+  return pack(resample(traj, times));
+}
+
 Eigen::VectorXd DesignCollocation::initialPoint() const {
-  return pack(original_.initial_guess(knots_));
+  const Trajectory guess = original_.initial_guess(knots_);
+  return guess.numKnots() == nodes_ ? pack(guess) : packResampled(guess);
 }
 
 Trajectory DesignCollocation::trajectory(const double* z) const {
   const int np = original_.plant->numParams();
   Trajectory traj;
-  traj.t.setZero(knots_);
-  traj.x.resize(knots_, base_nx_);
-  traj.u.resize(knots_, nu_);
+  traj.t.setZero(nodes_);
+  traj.x.resize(nodes_, base_nx_);
+  traj.u.resize(nodes_, nu_);
   traj.p.setZero(np);
-  for (int k = 0; k < knots_; ++k) {
-    if (k > 0) traj.t(k) = traj.t(k - 1) + step(z, k - 1);
-    traj.x.row(k) = Eigen::Map<const Eigen::VectorXd>(z + knotOffset(k), base_nx_).transpose();
-    traj.u.row(k) = Eigen::Map<const Eigen::VectorXd>(z + knotOffset(k) + nx_, nu_).transpose();
+  double t0 = 0.0;
+  for (int i = 0; i < numIntervals(); ++i) {
+    for (int j = 1; j < s_; ++j) traj.t(firstNode(i) + j) = t0 + defect_->nodes()(j) * step(z, i);
+    t0 += step(z, i);
+    traj.t(firstNode(i + 1)) = t0;  // exactly the sum of the steps
+  }
+  for (int n = 0; n < nodes_; ++n) {
+    traj.x.row(n) = Eigen::Map<const Eigen::VectorXd>(z + nodeOffset(n), base_nx_).transpose();
+    traj.u.row(n) = Eigen::Map<const Eigen::VectorXd>(z + nodeOffset(n) + nx_, nu_).transpose();
     if (options_.formulation == ParamFormulation::kAugmented)
-      traj.p += Eigen::Map<const Eigen::VectorXd>(z + knotOffset(k) + base_nx_, np) / knots_;
+      traj.p += Eigen::Map<const Eigen::VectorXd>(z + nodeOffset(n) + base_nx_, np) / nodes_;
   }
   if (options_.formulation == ParamFormulation::kShared)
     traj.p = Eigen::Map<const Eigen::VectorXd>(z + paramOffset(), np);
@@ -294,10 +304,10 @@ Eigen::VectorXd DesignCollocation::paramSpread(const double* z) const {
   Eigen::VectorXd spread = Eigen::VectorXd::Zero(np);
   if (options_.formulation == ParamFormulation::kShared) return spread;
   for (int j = 0; j < np; ++j) {
-    double lo = z[knotOffset(0) + base_nx_ + j], hi = lo;
-    for (int k = 1; k < knots_; ++k) {
-      lo = std::min(lo, z[knotOffset(k) + base_nx_ + j]);
-      hi = std::max(hi, z[knotOffset(k) + base_nx_ + j]);
+    double lo = z[nodeOffset(0) + base_nx_ + j], hi = lo;
+    for (int n = 1; n < nodes_; ++n) {
+      lo = std::min(lo, z[nodeOffset(n) + base_nx_ + j]);
+      hi = std::max(hi, z[nodeOffset(n) + base_nx_ + j]);
     }
     spread(j) = hi - lo;
   }

@@ -43,6 +43,8 @@ json toJson(const SolutionRecord& s) {
   j["x"] = rows(s.trajectory.x);
   j["u"] = rows(s.trajectory.u);
   j["collocation"] = {{"knots", s.options.knots},
+                      {"nodes", s.trajectory.numKnots()},
+                      {"transcription", toString(s.options.transcription)},
                       {"formulation", toString(s.options.formulation)},
                       {"time_steps", toString(s.options.time_steps)},
                       {"quadrature", toString(s.options.quadrature)}};
@@ -52,6 +54,12 @@ json toJson(const SolutionRecord& s) {
                  {"gradient_evaluations", s.gradient_evaluations},
                  {"constraint_evaluations", s.constraint_evaluations},
                  {"jacobian_evaluations", s.jacobian_evaluations}};
+  j["max_defect"] = s.max_defect;
+  j["residual_error"] = {{"per_interval", s.residual.per_interval},
+                         {"max", s.residual.max},
+                         {"sum", s.residual.sum},
+                         {"definition", "max over states of the integral of |x' - f(x, u, alpha)| over the "
+                                        "interval, divided by the state's range over the nodes"}};
   j["verification"] = {{"headline_state", s.headline_state},
                        {"headline_error", s.headline_error},
                        {"tolerance", s.headline_tolerance},

@@ -1,5 +1,6 @@
 #include "coopt/trajectory.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace coopt {
@@ -16,6 +17,30 @@ Trajectory linearGuess(int knots, double duration, const Eigen::VectorXd& x_star
   g.u.setZero(knots, num_inputs);
   g.p = params;
   return g;
+}
+
+Trajectory resample(const Trajectory& tr, const Eigen::VectorXd& times) {
+  const Eigen::Index K = tr.numKnots();
+  if (K < 2 || tr.x.rows() != K || tr.u.rows() != K)
+    throw std::invalid_argument("resample: the trajectory needs at least 2 rows of t, x and u");
+  for (Eigen::Index k = 1; k < K; ++k)
+    if (!(tr.t(k) >= tr.t(k - 1))) throw std::invalid_argument("resample: the trajectory's times decrease");
+  Trajectory out;
+  out.t = times;
+  out.x.resize(times.size(), tr.x.cols());
+  out.u.resize(times.size(), tr.u.cols());
+  out.p = tr.p;
+  Eigen::Index k = 0;  // times are usually sorted, so the search resumes where it stopped
+  for (Eigen::Index i = 0; i < times.size(); ++i) {
+    const double t = std::min(std::max(times(i), tr.t(0)), tr.t(K - 1));
+    if (k > 0 && t < tr.t(k)) k = 0;
+    while (k + 2 < K && t > tr.t(k + 1)) ++k;
+    const double span = tr.t(k + 1) - tr.t(k);
+    const double a = span > 0.0 ? (t - tr.t(k)) / span : 0.0;
+    out.x.row(i) = (1.0 - a) * tr.x.row(k) + a * tr.x.row(k + 1);
+    out.u.row(i) = (1.0 - a) * tr.u.row(k) + a * tr.u.row(k + 1);
+  }
+  return out;
 }
 
 }  // namespace coopt

@@ -46,7 +46,7 @@ coopt::TrajectoryProblem makePendulum() {
   p.running_cost = std::make_shared<coopt::AutoDiffRunningCost<coopt::InputSquared<2, 1>>>();
   p.cost_description = "minimum integral of torque^2 over 1.5 s";
   p.defaults.knots = 41;
-  p.defaults.quadrature = coopt::CostQuadrature::kSimpson;  // exact for piecewise-linear u
+  p.defaults.quadrature = coopt::CostQuadrature::kCollocation;  // exact for piecewise-linear u
   p.state_units = {"rad", "rad/s"};
   p.input_units = {"N m"};
   p.param_units = {"m"};

@@ -40,7 +40,7 @@ TrajectoryProblem makeProblem() {
   // 121 knots: the elbow's open-loop replay deviates 1.7e-4 rad at the optimum (3.9e-4 with
   // l2 fixed at 2 m); 81 knots give 9e-4 rad, 61 give 2.8e-3 and fail.
   p.defaults.knots = 121;
-  p.defaults.quadrature = CostQuadrature::kSimpson;  // exact for u^2 of a linear hold
+  p.defaults.quadrature = CostQuadrature::kCollocation;  // exact for u^2 of a linear hold
   p.state_units = {"rad", "rad", "rad/s", "rad/s"};
   p.input_units = {"N m"};
   p.param_units = {"m"};

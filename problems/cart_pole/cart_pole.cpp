@@ -42,7 +42,7 @@ TrajectoryProblem makeProblem() {
   p.defaults.knots = 81;
   // Simpson integrates u^2 of the piecewise-linear force exactly; the trapezoid overestimates
   // it by O(h^2) (by 0.26 at 81 knots).
-  p.defaults.quadrature = CostQuadrature::kSimpson;
+  p.defaults.quadrature = CostQuadrature::kCollocation;
   p.state_units = {"m", "rad", "m/s", "rad/s"};
   p.input_units = {"N"};
   p.param_units = {"m"};

@@ -1,5 +1,6 @@
 #include "coopt/design_collocation.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@ struct Case {
   ParamFormulation formulation;
   TimeSteps steps;
   CostQuadrature quadrature;
+  Transcription transcription = Transcription::kHermiteSimpson;
 };
 
 class CollocationJacobianTest : public ::testing::TestWithParam<Case> {};
@@ -25,6 +27,7 @@ TEST_P(CollocationJacobianTest, MatchesCentralDifferences) {
   options.formulation = GetParam().formulation;
   options.time_steps = GetParam().steps;
   options.quadrature = GetParam().quadrature;
+  options.transcription = GetParam().transcription;
   DesignCollocation nlp(bat_perch::makeProblem(), options);
   for (unsigned seed : {1u, 2u, 3u}) {
     const Eigen::VectorXd z = testing::randomPointWithin(nlp, seed);
@@ -38,24 +41,35 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{ParamFormulation::kShared, TimeSteps::kEqual, CostQuadrature::kTrapezoid},
                       Case{ParamFormulation::kAugmented, TimeSteps::kEqual, CostQuadrature::kTrapezoid},
                       Case{ParamFormulation::kShared, TimeSteps::kFree, CostQuadrature::kTrapezoid},
-                      Case{ParamFormulation::kAugmented, TimeSteps::kFree, CostQuadrature::kSimpson},
-                      Case{ParamFormulation::kShared, TimeSteps::kEqual, CostQuadrature::kSimpson}));
+                      Case{ParamFormulation::kAugmented, TimeSteps::kFree, CostQuadrature::kCollocation},
+                      Case{ParamFormulation::kShared, TimeSteps::kEqual, CostQuadrature::kCollocation},
+                      Case{ParamFormulation::kShared, TimeSteps::kEqual, CostQuadrature::kCollocation,
+                           Transcription::kTrapezoid},
+                      Case{ParamFormulation::kAugmented, TimeSteps::kFree, CostQuadrature::kCollocation,
+                           Transcription::kLobatto3},
+                      Case{ParamFormulation::kShared, TimeSteps::kFree, CostQuadrature::kTrapezoid,
+                           Transcription::kLobatto4},
+                      Case{ParamFormulation::kShared, TimeSteps::kEqual, CostQuadrature::kCollocation,
+                           Transcription::kLobatto5}));
 
-// The bat's cost is l = 1, whose midpoint term has no gradient; an input cost and a free
-// mass exercise the Simpson midpoint's chain through the knot Jacobians.
-TEST(DesignCollocation, SimpsonGradientWithAnInputCost) {
+// The bat's cost is l = 1, whose quadrature has no gradient; an input cost and a free
+// mass exercise each transcription's cost rule (for hermite-simpson the chain through the
+// midpoint and the knot Jacobians).
+TEST(DesignCollocation, InputCostGradientForEveryTranscription) {
   TrajectoryProblem problem = testing::minimumEnergy(0.7, 1.3);
   problem.param_bounds.upper(0) = 3.0;
   problem.max_step = 0.5;
+  for (const std::string& name : transcriptionNames())
   for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented})
     for (TimeSteps s : {TimeSteps::kEqual, TimeSteps::kFree}) {
       CollocationOptions options;
       options.knots = 4;
       options.formulation = f;
       options.time_steps = s;
-      options.quadrature = CostQuadrature::kSimpson;
+      options.quadrature = CostQuadrature::kCollocation;
+      options.transcription = parseTranscription(name);
       DesignCollocation nlp(problem, options);
-      const std::string what = toString(f) + " " + toString(s);
+      const std::string what = name + " " + toString(f) + " " + toString(s);
       const Eigen::VectorXd z = testing::randomPointWithin(nlp, 7);
       testing::expectGradientMatchesFiniteDifferences(nlp, z, what);
       testing::expectJacobianMatchesFiniteDifferences(nlp, z, what);
@@ -92,6 +106,13 @@ TEST(DesignCollocation, SizesFollowTheFormulation) {
   DesignCollocation augmented(bat_perch::makeProblem(), options);
   EXPECT_EQ(augmented.numVariables(), 11 * 18 + 10);
   EXPECT_EQ(augmented.numConstraints(), 10 * 15 + 2 + 5 + 1);
+  // Four Lobatto nodes: two interior nodes per interval, three defect blocks.
+  options = CollocationOptions{11};
+  options.transcription = Transcription::kLobatto4;
+  DesignCollocation lgl4(bat_perch::makeProblem(), options);
+  EXPECT_EQ(lgl4.numNodes(), 31);
+  EXPECT_EQ(lgl4.numVariables(), 31 * 15 + 3 + 1);
+  EXPECT_EQ(lgl4.numConstraints(), 10 * 3 * 12 + 2 + 5);
 }
 
 TEST(DesignCollocation, PackAndTrajectoryRoundTrip) {
@@ -106,6 +127,26 @@ TEST(DesignCollocation, PackAndTrajectoryRoundTrip) {
   EXPECT_NEAR((back.x - guess.x).norm(), 0.0, 1e-15);
   EXPECT_NEAR((back.p - guess.p).norm(), 0.0, 1e-15);
   EXPECT_NEAR((back.t - guess.t).norm(), 0.0, 1e-15);
+}
+
+// With interior nodes the guess is resampled onto them: the knots keep their values and
+// the nodes between lie on the guess's straight lines, at the Lobatto node times.
+TEST(DesignCollocation, ResamplesTheGuessOntoInteriorNodes) {
+  CollocationOptions options{5};
+  options.transcription = Transcription::kLobatto5;
+  const TrajectoryProblem problem = bat_perch::makeProblem();
+  DesignCollocation nlp(problem, options);
+  const Trajectory guess = problem.initial_guess(5);
+  const Eigen::VectorXd z = nlp.initialPoint();
+  const Trajectory nodes = nlp.trajectory(z.data());
+  ASSERT_EQ(nodes.numKnots(), 17);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR((nodes.x.row(4 * k) - guess.x.row(k)).norm(), 0.0, 1e-14) << k;
+    EXPECT_NEAR(nodes.t(4 * k), guess.t(k), 1e-15) << k;
+  }
+  const double h = guess.t(1) - guess.t(0), tau = 0.5 - 0.5 * std::sqrt(3.0 / 7.0);
+  EXPECT_NEAR(nodes.t(5), guess.t(1) + tau * h, 1e-15);
+  EXPECT_NEAR((nodes.x.row(5) - ((1 - tau) * guess.x.row(1) + tau * guess.x.row(2))).norm(), 0.0, 1e-14);
 }
 
 TEST(DesignCollocation, RejectsBadInputByName) {

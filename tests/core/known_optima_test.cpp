@@ -38,13 +38,47 @@ CollocationOptions knots(int k, CostQuadrature q = CostQuadrature::kTrapezoid) {
 TEST(KnownOptima, MinimumEnergyIsExactWithSimpson) {
   const double d = 0.7, T = 1.3;
   for (int k : {3, 6, 11}) {
-    const Solved s = solve(testing::minimumEnergy(d, T), knots(k, CostQuadrature::kSimpson));
+    const Solved s = solve(testing::minimumEnergy(d, T), knots(k, CostQuadrature::kCollocation));
     ASSERT_EQ(s.result.status, SolverStatus::kSolveSucceeded);
     EXPECT_NEAR(s.result.objective / (12 * d * d / (T * T * T)), 1.0, 1e-8) << k << " knots";
     for (int i = 0; i < k; ++i) {  // u* = 6 d / T^2 (1 - 2 t / T)
       const double t = s.trajectory.t(i);
       EXPECT_NEAR(s.trajectory.u(i, 0), 6 * d / (T * T) * (1 - 2 * t / T), 1e-6);
     }
+  }
+}
+
+// Every transcription of order 4 or more holds the cubic q and the linear u, and its own
+// quadrature integrates u^2 exactly, so the discrete optimum is the continuous one.
+TEST(KnownOptima, MinimumEnergyIsExactForEveryHigherOrderTranscription) {
+  const double d = 0.7, T = 1.3;
+  for (Transcription t : {Transcription::kLobatto3, Transcription::kLobatto4, Transcription::kLobatto5}) {
+    CollocationOptions o = knots(4, CostQuadrature::kCollocation);
+    o.transcription = t;
+    const Solved s = solve(testing::minimumEnergy(d, T), o);
+    ASSERT_EQ(s.result.status, SolverStatus::kSolveSucceeded) << toString(t);
+    EXPECT_NEAR(s.result.objective / (12 * d * d / (T * T * T)), 1.0, 1e-8) << toString(t);
+    for (int n = 0; n < s.trajectory.numKnots(); ++n) {
+      const double time = s.trajectory.t(n);
+      EXPECT_NEAR(s.trajectory.u(n, 0), 6 * d / (T * T) * (1 - 2 * time / T), 1e-6) << toString(t) << " node " << n;
+    }
+  }
+}
+
+// The trapezoidal transcription is second order in the cost too: J falls fourfold per halving.
+TEST(KnownOptima, TrapezoidalTranscriptionIsSecondOrder) {
+  const double d = 0.7, T = 1.3, exact = 12 * d * d / (T * T * T);
+  double previous = 0.0;
+  for (int intervals : {10, 20, 40}) {
+    CollocationOptions o = knots(intervals + 1, CostQuadrature::kCollocation);
+    o.transcription = Transcription::kTrapezoid;
+    const Solved s = solve(testing::minimumEnergy(d, T), o);
+    ASSERT_EQ(s.result.status, SolverStatus::kSolveSucceeded);
+    const double error = std::abs(s.result.objective - exact);
+    if (previous > 0.0) {
+      EXPECT_NEAR(std::log2(previous / error), 2.0, 0.1) << intervals;
+    }
+    previous = error;
   }
 }
 

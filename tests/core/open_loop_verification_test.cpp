@@ -1,53 +1,49 @@
 #include "coopt/open_loop_verification.h"
 
+#include <memory>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
-#include "core/test_plants.h"
+#include "core/exact_trajectories.h"
 
 namespace coopt {
 namespace {
 
-// q = t^2 - t^3 / 3 under the force u = m (2 - 2 t), which first-order hold reproduces:
-// the replay must follow the knots to the integrator's tolerance.
-Trajectory exactCubic(int knots, double mass) {
-  Trajectory tr;
-  tr.t = Eigen::VectorXd::LinSpaced(knots, 0.0, 1.5);
-  tr.x.resize(knots, 2);
-  tr.u.resize(knots, 1);
-  for (int k = 0; k < knots; ++k) {
-    const double t = tr.t(k);
-    tr.x(k, 0) = t * t - t * t * t / 3;
-    tr.x(k, 1) = 2 * t - t * t;
-    tr.u(k, 0) = mass * (2 - 2 * t);
-  }
-  tr.p = Eigen::VectorXd::Constant(1, mass);
-  return tr;
-}
+using testing::exactCubic;
 
-TEST(OpenLoopVerification, ExactTrajectoryReplaysExactly) {
-  const AutoDiffPlant<testing::MassOnRail> plant;
-  const VerificationReport r = verifyOpenLoop(plant, exactCubic(7, 2.0));
+class OpenLoopVerificationTest : public ::testing::TestWithParam<Transcription> {};
+
+// These transcriptions hold the cubic and its linear force exactly (the trapezoid's
+// quadratic does not), so the replay must follow it to the integrator's tolerance.
+TEST_P(OpenLoopVerificationTest, ExactTrajectoryReplaysExactly) {
+  const CollocatedTrajectory c(testing::railPlant(), GetParam(), exactCubic(GetParam(), 6, 2.0));
+  const VerificationReport r = verifyOpenLoop(c);
   ASSERT_TRUE(r.finite);
   EXPECT_LT(r.max_state_error.maxCoeff(), 1e-9);
   EXPECT_LT(r.final_state_error.maxCoeff(), 1e-9);
 }
 
-TEST(OpenLoopVerification, WrongParameterShowsUp) {
-  const AutoDiffPlant<testing::MassOnRail> plant;
-  Trajectory tr = exactCubic(7, 2.0);
+TEST_P(OpenLoopVerificationTest, WrongParameterShowsUp) {
+  Trajectory tr = exactCubic(GetParam(), 6, 2.0);
   tr.p(0) = 2.2;  // the replay uses a heavier mass than the one that planned the inputs
-  const VerificationReport r = verifyOpenLoop(plant, tr);
+  const VerificationReport r = verifyOpenLoop(CollocatedTrajectory(testing::railPlant(), GetParam(), tr));
   EXPECT_GT(r.max_state_error(0), 1e-2);
   EXPECT_GT(r.final_state_error(1), 1e-2);
 }
 
+INSTANTIATE_TEST_SUITE_P(All, OpenLoopVerificationTest,
+                         ::testing::Values(Transcription::kHermiteSimpson, Transcription::kLobatto3,
+                                           Transcription::kLobatto4));
+
 TEST(OpenLoopVerification, RejectsMismatchedShapes) {
-  const AutoDiffPlant<testing::MassOnRail> plant;
-  Trajectory tr = exactCubic(7, 2.0);
+  Trajectory tr = exactCubic(Transcription::kHermiteSimpson, 6, 2.0);
   tr.u.resize(6, 1);
-  EXPECT_THROW(verifyOpenLoop(plant, tr), std::invalid_argument);
+  EXPECT_THROW(CollocatedTrajectory(testing::railPlant(), Transcription::kHermiteSimpson, tr),
+               std::invalid_argument);
+  // 6 rows are 5 hermite-simpson intervals but no whole number of lgl4 intervals (3 new nodes each).
+  const Trajectory six = exactCubic(Transcription::kHermiteSimpson, 5, 2.0);
+  EXPECT_THROW(CollocatedTrajectory(testing::railPlant(), Transcription::kLobatto4, six), std::invalid_argument);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace coopt {
 
@@ -16,10 +17,22 @@ enum class TimeSteps {
   kFree,   ///< a free h_i > 0 per interval (eq. 3.11)
 };
 
+/// How each interval's dynamics become defects (coopt/interval_defect.h). The order is
+/// that of the state error at the knots on a smooth problem.
+enum class Transcription {
+  kTrapezoid,       ///< order 2: (x_1 - x_0)/h = (f_0 + f_1)/2
+  kHermiteSimpson,  ///< order 4, compressed: thesis eqs. 3.7-3.9, knots only
+  kLobatto3,        ///< order 4: Hermite-Simpson in separated form, the midpoint a variable
+  kLobatto4,        ///< order 6: collocation at 4 Legendre-Gauss-Lobatto nodes (Lobatto IIIA)
+  kLobatto5,        ///< order 8: collocation at 5 Legendre-Gauss-Lobatto nodes (Lobatto IIIA)
+};
+
 /// Quadrature of the running cost over an interval.
 enum class CostQuadrature {
-  kTrapezoid,  ///< (l_{i-1} + l_i) h_i / 2 (eq. 3.10)
-  kSimpson,    ///< (l_{i-1} + 4 l(c_i, u_mid) + l_i) h_i / 6, with the Hermite midpoint c_i
+  kTrapezoid,    ///< (l_{i-1} + l_i) h_i / 2 on the knots (eq. 3.10), whatever the transcription
+  kCollocation,  ///< the transcription's own rule, as accurate as its defects: Simpson with
+                 ///< the Hermite midpoint for hermite-simpson, the Lobatto weights on the nodes
+                 ///< for lglN, the trapezoid for trapezoid
 };
 
 /// The fields' defaults are coopt's; a problem's own are TrajectoryProblem::defaults.
@@ -30,16 +43,25 @@ struct CollocationOptions {
   ParamFormulation formulation = ParamFormulation::kShared;
   /// Equal steps (default) or free per-interval steps.
   TimeSteps time_steps = TimeSteps::kEqual;
+  /// The defects of each interval.
+  Transcription transcription = Transcription::kHermiteSimpson;
   /// Quadrature rule of the running cost.
   CostQuadrature quadrature = CostQuadrature::kTrapezoid;
 };
 
-/// Parse "shared"/"augmented", "equal"/"free", "trapezoid"/"simpson"; throw std::invalid_argument otherwise.
+/// Parse "shared"/"augmented", "equal"/"free", "trapezoid"/"collocation", and a name of
+/// transcriptionNames(); throw std::invalid_argument naming the choices otherwise.
 ParamFormulation parseFormulation(const std::string& text);
 TimeSteps parseTimeSteps(const std::string& text);
 CostQuadrature parseQuadrature(const std::string& text);
+Transcription parseTranscription(const std::string& text);
 std::string toString(ParamFormulation f);
 std::string toString(TimeSteps s);
 std::string toString(CostQuadrature q);
+std::string toString(Transcription t);
+/// "trapezoid", "hermite-simpson", "lgl3", "lgl4", "lgl5", in order of the enum.
+const std::vector<std::string>& transcriptionNames();
+/// The order of the state error at the knots on a smooth problem: 2, 4, 4, 6, 8.
+int theoreticalOrder(Transcription t);
 
 }  // namespace coopt

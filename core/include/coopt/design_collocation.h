@@ -6,14 +6,16 @@
 //   coopt::SolverResult r = solver.solve(nlp);
 //   coopt::Trajectory best = nlp.trajectory(r.z);
 //
-// Decision variables z = [x_0 u_0 | x_1 u_1 | ... | x_N u_N | p | h], where h is one step
-// (equal steps, t_f = N h) or N steps (free). In the augmented formulation the plant is
-// AugmentedPlant, x carries alpha and the p block is empty. Constraints: N Hermite-Simpson
-// defects (eq. 3.9), the boundary rows A_0 x_0 = b_0 and A_N x_N = b_N, and with free
-// steps one row t_min <= sum h_i <= t_max.
+// Decision variables z = [x_0 u_0 | x_1 u_1 | ... | x_M u_M | p | h]: one [x u] per node in
+// time order, h one step (equal steps, t_f = N h) or N steps (free). With s nodes per
+// interval (coopt/interval_defect.h; s = 2 for trapezoid and hermite-simpson) there are
+// M + 1 = N (s - 1) + 1 nodes, and knot k is node k (s - 1). In the augmented formulation
+// the plant is AugmentedPlant, x carries alpha and the p block is empty. Constraints: each
+// interval's defects (for hermite-simpson eq. 3.9), the boundary rows A_0 x_0 = b_0 and
+// A_N x_N = b_N, and with free steps one row t_min <= sum h_i <= t_max.
 //
 // Pitfalls:
-//  1. Each evaluation at a new z first evaluates every knot once (values, or values and
+//  1. Each evaluation at a new z first evaluates every node once (values, or values and
 //     Jet Jacobians); the objective, defects and Jacobian at that z all reuse it.
 //  2. Evaluation is not thread-safe: the object owns its workspace.
 //  3. An explicit CollocationOptions is taken as given (only knots = 0 falls back to the
@@ -25,7 +27,7 @@
 #include <vector>
 
 #include "coopt/collocation_options.h"
-#include "coopt/hermite_simpson.h"
+#include "coopt/interval_defect.h"
 #include "coopt/nlp.h"
 #include "coopt/trajectory_problem.h"
 
@@ -41,6 +43,8 @@ class DesignCollocation final : public Nlp {
 
   int numKnots() const { return knots_; }
   int numIntervals() const { return knots_ - 1; }
+  /// Nodes: the knots plus each interval's interior collocation nodes.
+  int numNodes() const { return nodes_; }
   const CollocationOptions& options() const { return options_; }
   /// The plant the defects use: the problem's, or its AugmentedPlant.
   const Plant& transcribedPlant() const { return *plant_; }
@@ -58,44 +62,54 @@ class DesignCollocation final : public Nlp {
   bool constraints(const double* z, double* values) override;
   bool jacobianValues(const double* z, double* values) override;
 
-  /// z packed from a trajectory of the problem (knot times are ignored beyond t_f and,
-  /// with free steps, the step lengths).
+  /// z packed from a trajectory with a row per node (times are read only at the knots: t_f
+  /// and, with free steps, the step lengths).
   Eigen::VectorXd pack(const Trajectory& trajectory) const;
-  /// The trajectory in the problem's own terms; alpha is the knot average in the
-  /// augmented formulation (as in thesis section 4.3).
+  /// z from a trajectory sampled anywhere (the problem's guess on its knots, or another
+  /// mesh's solution): each node takes the linear interpolant at its time, scaled to the
+  /// same duration. The warm start of a mesh refinement.
+  Eigen::VectorXd packResampled(const Trajectory& trajectory) const;
+  /// The trajectory in the problem's own terms, a row per node; alpha is the node average
+  /// in the augmented formulation (as in thesis section 4.3).
   Trajectory trajectory(const double* z) const;
+  /// Largest absolute defect (the dynamics rows of constraints()) at z.
+  double maxDefect(const double* z);
   /// Largest spread (max - min over knots) of each alpha copy; zeros when shared.
   Eigen::VectorXd paramSpread(const double* z) const;
 
-  /// Number of knot dynamics evaluations with a Jacobian so far (for tests and benchmarks).
+  /// Number of node dynamics evaluations with a Jacobian so far (for tests and benchmarks).
   long knotJacobianEvaluations() const { return knot_jacobian_evals_; }
 
  private:
   int stride() const { return nx_ + nu_; }
-  int knotOffset(int k) const { return k * stride(); }
-  int paramOffset() const { return knots_ * stride(); }
+  int nodeOffset(int n) const { return n * stride(); }
+  int firstNode(int interval) const { return interval * (s_ - 1); }
+  int knotOffset(int k) const { return nodeOffset(firstNode(k)); }
+  int paramOffset() const { return nodes_ * stride(); }
   int stepOffset() const { return paramOffset() + np_; }
   double step(const double* z, int interval) const;
+  int stepColumn(int interval) const { return stepOffset() + (num_steps_ > 1 ? interval : 0); }
   const double* params(const double* z) const { return z + paramOffset(); }
-  bool updateKnots(const double* z, bool with_jacobian);
+  bool updateNodes(const double* z, bool with_jacobian);
+  double intervalCost(const double* z, int interval, Eigen::RowVectorXd* gradient);
   void buildJacobianPattern();
 
   TrajectoryProblem problem_;  // in transcribed (possibly augmented) terms
   TrajectoryProblem original_;
   CollocationOptions options_;
   std::shared_ptr<const Plant> plant_;
-  int knots_, nx_, nu_, np_, base_nx_, num_steps_, num_vars_, num_cons_;
+  std::unique_ptr<IntervalDefect> defect_;
+  int knots_, s_, nodes_, nx_, nu_, np_, base_nx_, num_steps_, num_vars_, num_cons_;
   int defect_rows_, initial_rows_, final_rows_;
   std::vector<int> jac_rows_, jac_cols_;
 
   // Workspace, reused across evaluations.
-  std::vector<KnotDynamics> knot_;
-  std::vector<double> knot_cost_;
-  std::vector<Eigen::VectorXd> knot_cost_grad_;
-  HermiteSimpsonDefect defect_;
+  std::vector<NodeDynamics> node_;
+  std::vector<double> node_cost_;
+  std::vector<Eigen::VectorXd> node_cost_grad_;
   Eigen::MatrixXd interval_jacobian_;
-  Eigen::VectorXd interval_defect_, cost_grad_, final_grad_;
-  Eigen::RowVectorXd midpoint_cost_row_;  // d l(c_i, u_mid)/d[x0 u0 x1 u1 p h], Simpson only
+  Eigen::VectorXd interval_defect_, final_grad_;
+  Eigen::RowVectorXd interval_cost_row_;  // d(interval cost)/d[w p h]
   std::vector<double> cached_z_;
   bool cached_values_ = false, cached_jacobians_ = false, knots_finite_ = false;
   long knot_jacobian_evals_ = 0;

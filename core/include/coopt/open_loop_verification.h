@@ -1,9 +1,11 @@
 // coopt/open_loop_verification.h: the check after every solve (thesis section 4.3).
 //
-// The optimal inputs are replayed open loop, first-order hold between knots, with the
-// (averaged) design parameters, through an adaptive Dormand-Prince integrator, restarted
-// at each knot where the input has a kink. The simulated states are compared with the
-// collocation's Hermite cubic at the knots and at points inside each interval. A
+// The optimal inputs are replayed open loop, interpolated as the transcription interpolates
+// them (first-order hold for trapezoid and hermite-simpson, the Lagrange polynomial through
+// the nodes for lglN), with the (averaged) design parameters, through an adaptive
+// Dormand-Prince integrator, restarted at each knot where the input has a kink. The
+// simulated states are compared with the transcription's own state polynomial (for
+// hermite-simpson the Hermite cubic) at the knots and at points inside each interval. A
 // transcription that exploits its discretisation error (free steps run to their bounds)
 // shows up here as a large deviation even though every defect is zero.
 #pragma once
@@ -12,8 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "coopt/plant.h"
-#include "coopt/trajectory.h"
+#include "coopt/collocated_trajectory.h"
 
 namespace coopt {
 
@@ -32,9 +33,9 @@ struct VerificationReport {
   bool finite = false;                ///< false if the simulation left the finite numbers
 };
 
-/// Replays trajectory.u from trajectory.x's first row; throws std::invalid_argument on a
-/// trajectory whose shape does not match the plant.
-VerificationReport verifyOpenLoop(const Plant& plant, const Trajectory& trajectory,
+/// Replays the inputs from the first node's state; throws std::invalid_argument for
+/// samples_per_interval < 1.
+VerificationReport verifyOpenLoop(const CollocatedTrajectory& trajectory,
                                   const VerificationOptions& options = {});
 
 }  // namespace coopt

@@ -10,6 +10,7 @@
 
 #include "coopt/collocation_options.h"
 #include "coopt/open_loop_verification.h"
+#include "coopt/residual_error.h"
 #include "coopt/trajectory.h"
 
 namespace coopt {
@@ -18,7 +19,7 @@ struct SolutionRecord {
   std::string problem;
   std::string status;  ///< the solver's status name, e.g. "Solve_Succeeded"
   std::vector<std::string> state_names, input_names, param_names;
-  Trajectory trajectory;         ///< SI; t from 0
+  Trajectory trajectory;         ///< SI; t from 0; a row per node (the knots and any interior nodes)
   Eigen::VectorXd param_spread;  ///< max - min of each alpha copy over the knots
   CollocationOptions options;
   double objective = 0.0;
@@ -26,6 +27,8 @@ struct SolutionRecord {
   double wall_time = 0.0;
   long objective_evaluations = 0, gradient_evaluations = 0;
   long constraint_evaluations = 0, jacobian_evaluations = 0;
+  double max_defect = 0.0;       ///< largest |defect| at the returned point
+  ResidualErrors residual;       ///< the per-interval error estimate (coopt/residual_error.h)
   VerificationReport verification;
   std::string headline_state;
   double headline_error = 0.0;  ///< verification.max_state_error of headline_state
