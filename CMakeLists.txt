@@ -39,10 +39,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cooptConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cooptConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cooptConfigVersion.cmake
         DESTINATION ${COOPT_CMAKE_DIR})
 
+if(COOPT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 if(COOPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(COOPT_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
 endif()

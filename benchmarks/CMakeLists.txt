@@ -3,3 +3,10 @@ find_package(benchmark REQUIRED)
 add_executable(coopt_benchmarks bat_benchmark.cpp)
 target_link_libraries(coopt_benchmarks
   PRIVATE coopt::problems coopt::core benchmark::benchmark_main coopt_warnings)
+
+# Accuracy versus step count (benchmarks/README.md): the study is a library so tests check it.
+add_library(coopt_convergence_study convergence_study.cpp)
+target_include_directories(coopt_convergence_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(coopt_convergence_study PUBLIC coopt::runner PRIVATE coopt_warnings)
+add_executable(coopt_convergence convergence_benchmark.cpp)
+target_link_libraries(coopt_convergence PRIVATE coopt_convergence_study coopt::problems CLI11::CLI11 coopt_warnings)

@@ -9,8 +9,10 @@
 namespace coopt {
 
 SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOptions& collocation,
-                          const IpoptOptions& ipopt, const VerificationOptions& verification) {
+                          const IpoptOptions& ipopt, const VerificationOptions& verification,
+                          const Trajectory* warm_start) {
   DesignCollocation nlp(problem, collocation);
+  if (warm_start) nlp.setInitialGuess(*warm_start);
   const IpoptSolver solver(ipopt);
 
   // A guess the model cannot evaluate is the user's error, not the solver's.
@@ -18,7 +20,8 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   Eigen::VectorXd g0(nlp.numConstraints());
   if (!z0.allFinite() || !nlp.constraints(z0.data(), g0.data()))
     throw std::invalid_argument("problem '" + problem.name +
-                                "': the dynamics are not finite at the initial guess");
+                                "': the dynamics are not finite at the " +
+                                (warm_start ? "warm start" : "initial guess"));
 
   SolveOutcome out;
   out.solver = solver.solve(nlp);

@@ -16,8 +16,11 @@ struct SolveOutcome {
 };
 
 /// Throws std::invalid_argument for bad input (problem, options, or a guess whose
-/// dynamics are not finite); solver failures come back in the outcome's status.
+/// dynamics are not finite); solver failures come back in the outcome's status. With
+/// warm_start, the solve starts from it (resampled onto this mesh) instead of the
+/// problem's guess.
 SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOptions& collocation,
-                          const IpoptOptions& ipopt, const VerificationOptions& verification = {});
+                          const IpoptOptions& ipopt, const VerificationOptions& verification = {},
+                          const Trajectory* warm_start = nullptr);
 
 }  // namespace coopt

@@ -271,6 +271,7 @@ Eigen::VectorXd DesignCollocation::packResampled(const Trajectory& traj) const {
 }
 
 Eigen::VectorXd DesignCollocation::initialPoint() const {
+  if (warm_start_.size() == num_vars_) return warm_start_;
   const Trajectory guess = original_.initial_guess(knots_);
   return guess.numKnots() == nodes_ ? pack(guess) : packResampled(guess);
 }

@@ -69,6 +69,9 @@ class DesignCollocation final : public Nlp {
   /// mesh's solution): each node takes the linear interpolant at its time, scaled to the
   /// same duration. The warm start of a mesh refinement.
   Eigen::VectorXd packResampled(const Trajectory& trajectory) const;
+  /// Start the solver from this trajectory (resampled onto this mesh, see packResampled)
+  /// instead of the problem's guess: a warm start from another mesh or an earlier solve.
+  void setInitialGuess(const Trajectory& trajectory) { warm_start_ = packResampled(trajectory); }
   /// The trajectory in the problem's own terms, a row per node; alpha is the node average
   /// in the augmented formulation (as in thesis section 4.3).
   Trajectory trajectory(const double* z) const;
@@ -110,6 +113,7 @@ class DesignCollocation final : public Nlp {
   Eigen::MatrixXd interval_jacobian_;
   Eigen::VectorXd interval_defect_, final_grad_;
   Eigen::RowVectorXd interval_cost_row_;  // d(interval cost)/d[w p h]
+  Eigen::VectorXd warm_start_;  // empty: start from the problem's guess
   std::vector<double> cached_z_;
   bool cached_values_ = false, cached_jacobians_ = false, knots_finite_ = false;
   long knot_jacobian_evals_ = 0;

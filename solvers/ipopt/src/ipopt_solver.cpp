@@ -70,6 +70,7 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
   app->Options()->SetIntegerValue("print_level", options_.print_level);
   app->Options()->SetNumericValue("tol", options_.tolerance);
   app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
+  app->Options()->SetStringValue("honor_original_bounds", options_.honor_original_bounds ? "yes" : "no");
   app->Options()->SetStringValue("hessian_approximation", options_.hessian_approximation);
   for (const auto& [name, value] : options_.raw) {
     const std::string error = setRawOption(*app, name, value);

@@ -35,6 +35,9 @@ void expectThesisOptimum(const SolveOutcome& o) {
   const Eigen::VectorXd xf = tr.x.row(80);
   EXPECT_NEAR(xf(0), -kPi, 1e-6);
   for (int i : {1, 2, 7, 8}) EXPECT_NEAR(xf(i), 0.0, 1e-6) << o.record.state_names[i];
+  // The point returned is the one Ipopt converged to: its defects are at the tolerance,
+  // not the 5e-3 rad/s^2 that moving the bang-bang inputs onto their bounds leaves.
+  EXPECT_LT(o.record.max_defect, 1e-6);
   // The optimal inputs, replayed, track the collocation pitch (thesis fig. 4.5).
   EXPECT_TRUE(o.record.verification.finite);
   EXPECT_LT(o.record.headline_error, 1e-4);

@@ -14,6 +14,12 @@ struct IpoptOptions {
   int max_iterations = 3000;
   /// Hessian of the Lagrangian: "limited-memory" (L-BFGS) is the only one available so far.
   std::string hessian_approximation = "limited-memory";
+  /// Ipopt "honor_original_bounds". Ipopt relaxes every bound by bound_relax_factor (1e-8
+  /// relative) while it iterates; "yes" then moves the answer onto the original bounds,
+  /// which breaks the defects of inputs that ride a bound (the bat perch: 5e-3 rad/s^2
+  /// against the 1.2e-8 Ipopt reports). coopt returns the point Ipopt converged to, which
+  /// meets the dynamics and lies within 1e-8 max(1, |bound|) of each bound.
+  bool honor_original_bounds = false;
   /// Ipopt's console output, 0 (silent) to 12.
   int print_level = 0;
   /// Any Ipopt option by name, value as text, applied after the fields above.

@@ -1,0 +1,44 @@
+// convergence_study.h: accuracy versus step count for one problem and one transcription,
+// the engine of coopt_convergence (benchmarks/README.md).
+//
+// A ladder solves the problem on each of a list of interval counts. It starts on the
+// rung nearest the problem's own default mesh, from the problem's guess (the mesh that
+// guess is known to work on), then climbs to finer meshes and descends to coarser ones,
+// each rung warm-started from its neighbour's solution resampled onto it; a rung whose
+// warm start fails is retried from the problem's guess. This keeps every rung on the
+// branch the default mesh finds: the bat perch has several local optima, and a coarse
+// mesh from a poor start would otherwise measure the distance between two of them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "coopt/collocation_options.h"
+#include "coopt/ipopt_options.h"
+#include "coopt/trajectory_problem.h"
+
+namespace coopt {
+
+struct LadderRung {
+  int intervals = 0, nodes = 0;
+  std::string status;
+  bool success = false;      ///< the solver converged (to tolerance or acceptably)
+  bool warm_started = false;  ///< started from a neighbouring rung, not the problem's guess
+  int iterations = 0;
+  double wall_time = 0.0, objective = 0.0;
+  double resim_error = 0.0;  ///< max over states of the re-simulation error / state range
+  double max_defect = 0.0, max_interval_error = 0.0, sum_interval_error = 0.0;
+};
+
+/// Solves every rung (see the file comment); rungs come back sorted by interval count.
+std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcription transcription,
+                                  std::vector<int> intervals, const IpoptOptions& ipopt);
+
+/// The observed order p of errors e(N) ~ C N^-p: the least-squares slope of log e against
+/// log N over the `points` finest meshes whose error lies above floor (the asymptotic
+/// part; below the floor the solver's tolerance, not the mesh, sets the error). NaN when
+/// fewer than 2 points qualify.
+double observedOrder(const std::vector<int>& intervals, const std::vector<double>& errors, double floor,
+                     int points = 3);
+
+}  // namespace coopt

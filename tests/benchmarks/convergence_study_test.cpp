@@ -1,0 +1,47 @@
+#include "convergence_study.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "mass_rail/mass_rail.h"
+
+namespace coopt {
+namespace {
+
+TEST(ObservedOrder, FitsTheFinestPointsAboveTheFloor) {
+  const std::vector<int> n = {10, 20, 40, 80, 160};
+  std::vector<double> e;
+  for (int k : n) e.push_back(3.0 * std::pow(k, -4.0));
+  EXPECT_NEAR(observedOrder(n, e, 0.0), 4.0, 1e-12);
+  // The finest point sits on the floor (the solver's tolerance): it is left out.
+  e.back() = 1e-12;
+  EXPECT_NEAR(observedOrder(n, e, 1e-10), 4.0, 1e-12);
+  // A coarse pre-asymptotic point beyond the three finest does not count.
+  e.front() = 1.0;
+  e.back() = 3.0 * std::pow(160, -4.0);
+  EXPECT_NEAR(observedOrder(n, e, 0.0), 4.0, 1e-12);
+  // Failed solves (NaN) are skipped; one usable point is no order.
+  EXPECT_TRUE(std::isnan(observedOrder({10, 20}, {1e-3, std::nan("")}, 0.0)));
+}
+
+// The mass on a rail from its default mesh (20 intervals) down and up: every rung converges,
+// the rungs other than the anchor start warm, and the bang-bang time converges from above.
+TEST(ConvergenceLadder, WarmStartsFromTheDefaultMeshOutwards) {
+  const TrajectoryProblem p = mass_rail::makeProblem();
+  const std::vector<LadderRung> rungs = runLadder(p, Transcription::kHermiteSimpson, {40, 10, 20}, IpoptOptions{});
+  ASSERT_EQ(rungs.size(), 3u);
+  double previous = 1e9;
+  for (const LadderRung& r : rungs) {
+    ASSERT_TRUE(r.success) << r.intervals << ": " << r.status;
+    EXPECT_EQ(r.warm_started, r.intervals != 20) << r.intervals;  // 20 is nearest the default 20 intervals
+    EXPECT_GT(r.objective, p.exact_objective) << r.intervals;
+    EXPECT_LT(r.objective, previous) << r.intervals;
+    previous = r.objective;
+  }
+  EXPECT_EQ(rungs[0].intervals, 10);
+  EXPECT_EQ(rungs[2].intervals, 40);
+}
+
+}  // namespace
+}  // namespace coopt
