@@ -32,10 +32,12 @@ std::string num(double v) {
   return buf;
 }
 
-std::string order(double p) {
-  if (std::isnan(p)) return "-";
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%.2f", p);
+// "4.00 (10-40)": the order and the meshes it was fitted on; "floor" if too few were
+// above the solver's floor.
+std::string order(const coopt::OrderFit& f) {
+  if (std::isnan(f.order)) return "floor";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.2f (%d-%d)", f.order, f.from, f.to);
   return buf;
 }
 
@@ -58,14 +60,27 @@ int main(int argc, char** argv) {
   std::vector<int> intervals = {10, 20, 40, 80, 160, 320};
   std::string out = "results/convergence";
   coopt::IpoptOptions ipopt;
-  ipopt.tolerance = 1e-10;
+  double tol = 0.0;  // 0: per problem, see below
+  // Ipopt relaxes bounds by 1e-8 relative while iterating, which lets a bang-bang input
+  // overshoot its bound and shortens t_f by ~1e-8: a floor that hides the mesh's error.
+  std::vector<std::string> raw = {"bound_relax_factor=0"};
   app.add_option("--problems", problems, "problems to study")->capture_default_str();
   app.add_option("--transcriptions", transcriptions, "transcriptions to compare")
       ->check(CLI::IsMember(coopt::transcriptionNames()))->capture_default_str();
   app.add_option("--intervals", intervals, "interval counts N")->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_option("--out", out, "output directory")->capture_default_str();
-  app.add_option("--tol", ipopt.tolerance, "Ipopt tol")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--tol", tol,
+                 "Ipopt tol (default: 1e-10 where a closed form is the reference, 1e-8 against the finest mesh)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--ipopt", raw, "Ipopt options NAME=VALUE (replace the default list)")
+      ->allow_extra_args(false)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  try {
+    for (const std::string& r : raw) ipopt.raw.push_back(coopt::parseRawOption(r));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "coopt_convergence: " << e.what() << "\n";
+    return 2;
+  }
 
   const coopt::ProblemRegistry registry = coopt::builtinProblems();
   for (const std::string& p : problems)
@@ -76,12 +91,20 @@ int main(int argc, char** argv) {
 
   std::string csv =
       "problem,transcription,order,intervals,knots,nodes,status,iterations,wall_time_s,objective,reference,"
-      "reference_kind,objective_error,resim_error,max_defect,max_interval_error,sum_interval_error\n";
+      "reference_kind,objective_error,resim_error,max_defect,max_interval_error,sum_interval_error,tol\n";
   std::string orders = "problem,transcription,theory,objective_order,resim_order,residual_order,reference\n";
-  std::printf("%-16s %-16s %6s %9s %9s %9s  reference\n", "problem", "transcription", "theory", "|J-J*|",
-              "resim", "residual");
+  const auto field = [](const coopt::OrderFit& f) {
+    return std::isnan(f.order) ? std::string("nan") : num(f.order);
+  };
+  std::printf("%-16s %-16s %6s %-18s %-18s %-18s reference\n", "problem", "transcription", "theory",
+              "|J-J*|", "re-simulation", "residual");
   for (const std::string& name : problems) {
     const coopt::TrajectoryProblem problem = registry.find(name)->make();
+    // Against a closed form the error is followed down to ~1e-11, so the solver must stop
+    // below it. Against the finest mesh the reference itself is only good to its own
+    // discretisation error (~1e-6 for the bat), where 1e-10 buys nothing and costs a
+    // four times longer run (measured: 5.3 against 1.2 minutes for the bat).
+    ipopt.tolerance = tol > 0 ? tol : (std::isnan(problem.exact_objective) ? 1e-8 : 1e-10);
     std::vector<Column> columns;
     for (const std::string& t : transcriptions) {
       std::fprintf(stderr, "%s / %s ...\n", name.c_str(), t.c_str());
@@ -108,7 +131,7 @@ int main(int argc, char** argv) {
     for (const Column& c : columns) {
       const coopt::Transcription t = coopt::parseTranscription(c.transcription);
       std::vector<int> n;
-      std::vector<double> ej, er, ei;
+      std::vector<double> ej, er, ei, fj, fr, fi;
       for (const coopt::LadderRung& r : c.rungs) {
         const double err = std::abs(r.objective - reference);
         const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -116,19 +139,26 @@ int main(int argc, char** argv) {
         ej.push_back(r.success ? err : nan);
         er.push_back(r.success ? r.resim_error : nan);
         ei.push_back(r.success ? r.max_interval_error : nan);
+        // Floors below which the solver, not the mesh, sets the error. Ipopt's tol bounds
+        // each row's scaled residual, so the objective's error from it grows with the node
+        // count (measured on mass_rail, where lglN is exact: 2e-10 N / 10 at tol 1e-10);
+        // the integrator's tolerance is 1e-11.
+        fj.push_back(r.nodes * ipopt.tolerance * std::max(1.0, std::abs(reference)));
+        fr.push_back(1e-9);
+        fi.push_back(1e-8);
         csv += name + "," + c.transcription + "," + std::to_string(coopt::theoreticalOrder(t)) + "," +
                std::to_string(r.intervals) + "," + std::to_string(r.intervals + 1) + "," + std::to_string(r.nodes) +
                "," + r.status + "," + std::to_string(r.iterations) + "," + num(r.wall_time) + "," +
                num(r.objective) + "," + num(reference) + "," + kind + "," + num(err) + "," + num(r.resim_error) +
-               "," + num(r.max_defect) + "," + num(r.max_interval_error) + "," + num(r.sum_interval_error) + "\n";
+               "," + num(r.max_defect) + "," + num(r.max_interval_error) + "," + num(r.sum_interval_error) + "," +
+               num(ipopt.tolerance) + "\n";
       }
-      // Below these the solver's tolerance and the integrator's, not the mesh, set the error.
-      const double pj = coopt::observedOrder(n, ej, 100 * ipopt.tolerance * std::max(1.0, std::abs(reference)));
-      const double pr = coopt::observedOrder(n, er, 1e-9);
-      const double pi = coopt::observedOrder(n, ei, 1e-12);
-      orders += name + "," + c.transcription + "," + std::to_string(coopt::theoreticalOrder(t)) + "," + order(pj) +
-                "," + order(pr) + "," + order(pi) + "," + kind + "\n";
-      std::printf("%-16s %-16s %6d %9s %9s %9s  %s\n", name.c_str(), c.transcription.c_str(),
+      const coopt::OrderFit pj = coopt::observedOrder(n, ej, fj);
+      const coopt::OrderFit pr = coopt::observedOrder(n, er, fr);
+      const coopt::OrderFit pi = coopt::observedOrder(n, ei, fi);
+      orders += name + "," + c.transcription + "," + std::to_string(coopt::theoreticalOrder(t)) + "," + field(pj) +
+                "," + field(pr) + "," + field(pi) + "," + kind + "\n";
+      std::printf("%-16s %-16s %6d %-18s %-18s %-18s %s\n", name.c_str(), c.transcription.c_str(),
                   coopt::theoreticalOrder(t), order(pj).c_str(), order(pr).c_str(), order(pi).c_str(),
                   label.c_str());
       std::fflush(stdout);

@@ -80,20 +80,28 @@ std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcriptio
   return rungs;
 }
 
-double observedOrder(const std::vector<int>& intervals, const std::vector<double>& errors, double floor,
-                     int points) {
+OrderFit observedOrder(const std::vector<int>& intervals, const std::vector<double>& errors,
+                       const std::vector<double>& floors, int points) {
+  OrderFit fit;
   std::vector<std::pair<double, double>> use;  // (log N, log e), finest first
   for (size_t i = intervals.size(); i-- > 0 && static_cast<int>(use.size()) < points;)
-    if (std::isfinite(errors[i]) && errors[i] > floor)
+    if (std::isfinite(errors[i]) && errors[i] > floors[i]) {
       use.emplace_back(std::log(static_cast<double>(intervals[i])), std::log(errors[i]));
-  if (use.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+      fit.from = intervals[i];
+      if (fit.to == 0) fit.to = intervals[i];
+    }
+  if (use.size() < 2) {
+    fit.order = std::numeric_limits<double>::quiet_NaN();
+    return fit;
+  }
   double mx = 0, my = 0;
   for (const auto& [x, y] : use) mx += x, my += y;
   mx /= use.size();
   my /= use.size();
   double sxy = 0, sxx = 0;
   for (const auto& [x, y] : use) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
-  return -sxy / sxx;
+  fit.order = -sxy / sxx;
+  return fit;
 }
 
 }  // namespace coopt

@@ -34,11 +34,17 @@ struct LadderRung {
 std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcription transcription,
                                   std::vector<int> intervals, const IpoptOptions& ipopt);
 
-/// The observed order p of errors e(N) ~ C N^-p: the least-squares slope of log e against
-/// log N over the `points` finest meshes whose error lies above floor (the asymptotic
-/// part; below the floor the solver's tolerance, not the mesh, sets the error). NaN when
-/// fewer than 2 points qualify.
-double observedOrder(const std::vector<int>& intervals, const std::vector<double>& errors, double floor,
-                     int points = 3);
+/// An observed order of convergence and the meshes it was fitted on.
+struct OrderFit {
+  double order = 0.0;  ///< NaN when fewer than 2 meshes qualify
+  int from = 0, to = 0;  ///< interval counts of the coarsest and finest mesh used
+};
+
+/// The observed order p of errors e(N) ~ C N^-p: minus the least-squares slope of log e
+/// against log N over the `points` finest meshes whose error lies above its floor (the
+/// asymptotic part; below the floor the solver's tolerance, not the mesh, sets the error).
+/// Failed solves carry NaN errors and are skipped.
+OrderFit observedOrder(const std::vector<int>& intervals, const std::vector<double>& errors,
+                       const std::vector<double>& floors, int points = 3);
 
 }  // namespace coopt

@@ -11,18 +11,25 @@ namespace {
 
 TEST(ObservedOrder, FitsTheFinestPointsAboveTheFloor) {
   const std::vector<int> n = {10, 20, 40, 80, 160};
+  const std::vector<double> none(5, 0.0);
   std::vector<double> e;
   for (int k : n) e.push_back(3.0 * std::pow(k, -4.0));
-  EXPECT_NEAR(observedOrder(n, e, 0.0), 4.0, 1e-12);
-  // The finest point sits on the floor (the solver's tolerance): it is left out.
+  OrderFit fit = observedOrder(n, e, none);
+  EXPECT_NEAR(fit.order, 4.0, 1e-12);
+  EXPECT_EQ(fit.from, 40);
+  EXPECT_EQ(fit.to, 160);
+  // The finest point sits on its floor (the solver's tolerance): it is left out.
   e.back() = 1e-12;
-  EXPECT_NEAR(observedOrder(n, e, 1e-10), 4.0, 1e-12);
+  fit = observedOrder(n, e, std::vector<double>(5, 1e-10));
+  EXPECT_NEAR(fit.order, 4.0, 1e-12);
+  EXPECT_EQ(fit.from, 20);
+  EXPECT_EQ(fit.to, 80);
   // A coarse pre-asymptotic point beyond the three finest does not count.
   e.front() = 1.0;
   e.back() = 3.0 * std::pow(160, -4.0);
-  EXPECT_NEAR(observedOrder(n, e, 0.0), 4.0, 1e-12);
+  EXPECT_NEAR(observedOrder(n, e, none).order, 4.0, 1e-12);
   // Failed solves (NaN) are skipped; one usable point is no order.
-  EXPECT_TRUE(std::isnan(observedOrder({10, 20}, {1e-3, std::nan("")}, 0.0)));
+  EXPECT_TRUE(std::isnan(observedOrder({10, 20}, {1e-3, std::nan("")}, {0.0, 0.0}).order));
 }
 
 // The mass on a rail from its default mesh (20 intervals) down and up: every rung converges,
