@@ -26,6 +26,11 @@ struct Column {
   std::vector<coopt::LadderRung> rungs;
 };
 
+struct Reference {
+  double objective;
+  std::string kind, label;  // "exact" or "finest"; where it comes from
+};
+
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
@@ -39,6 +44,63 @@ std::string order(const coopt::OrderFit& f) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.2f (%d-%d)", f.order, f.from, f.to);
   return buf;
+}
+
+// The closed form, or else the finest solve on the branch of the highest-order transcription.
+Reference findReference(const coopt::TrajectoryProblem& problem, const std::vector<Column>& columns) {
+  if (!std::isnan(problem.exact_objective)) return {problem.exact_objective, "exact", problem.exact_objective_source};
+  Reference ref{std::numeric_limits<double>::quiet_NaN(), "finest", "no solve succeeded"};
+  int best_order = -1, best_intervals = -1;
+  for (const Column& c : columns) {
+    const int o = coopt::theoreticalOrder(coopt::parseTranscription(c.transcription));
+    for (const coopt::LadderRung& r : c.rungs)
+      if (r.on_branch && (o > best_order || (o == best_order && r.intervals > best_intervals))) {
+        best_order = o;
+        best_intervals = r.intervals;
+        ref.objective = r.objective;
+        ref.label = c.transcription + ", " + std::to_string(r.intervals) + " intervals";
+      }
+  }
+  return ref;
+}
+
+struct Fits {
+  coopt::OrderFit objective, resim, residual;
+};
+
+// Orders of the three errors of one column. Below the floors the solver, not the mesh,
+// sets the error: Ipopt's tol bounds each row's scaled residual, so the objective's share
+// can grow with the node count (on mass_rail, where lglN is exact, 2e-11 per interval at
+// tol 1e-10: about nodes x tol / 10); re-simulation and residual errors stall between
+// 1e-10 and 1e-8 (the integrator's rtol is 1e-11, but the free node inputs of lglN are
+// only as exact as the solver leaves them), so both are fitted above 1e-8.
+Fits fitOrders(const Column& c, const Reference& ref, double tol) {
+  std::vector<int> n;
+  std::vector<double> ej, er, ei, fj;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const coopt::LadderRung& r : c.rungs) {
+    n.push_back(r.intervals);
+    ej.push_back(r.on_branch ? std::abs(r.objective - ref.objective) : nan);
+    er.push_back(r.on_branch ? r.resim_error : nan);
+    ei.push_back(r.on_branch ? r.max_interval_error : nan);
+    fj.push_back(0.1 * r.nodes * tol * std::max(1.0, std::abs(ref.objective)));
+  }
+  return {coopt::observedOrder(n, ej, fj), coopt::observedOrder(n, er, std::vector<double>(n.size(), 1e-8)),
+          coopt::observedOrder(n, ei, std::vector<double>(n.size(), 1e-8))};
+}
+
+std::string csvRows(const std::string& problem, const Column& c, const Reference& ref, double tol) {
+  const int theory = coopt::theoreticalOrder(coopt::parseTranscription(c.transcription));
+  std::string rows;
+  for (const coopt::LadderRung& r : c.rungs)
+    rows += problem + "," + c.transcription + "," + std::to_string(theory) + "," + std::to_string(r.intervals) + "," +
+            std::to_string(r.intervals + 1) + "," + std::to_string(r.nodes) + "," + r.status + "," +
+            std::to_string(r.iterations) + "," + num(r.wall_time) + "," + num(r.objective) + "," +
+            num(ref.objective) + "," + ref.kind + "," + num(std::abs(r.objective - ref.objective)) + "," +
+            num(r.resim_error) + "," + num(r.max_defect) + "," + num(r.max_interval_error) + "," +
+            num(r.sum_interval_error) + "," + num(tol) + "," + (r.on_branch ? "1" : "0") + "," +
+            (r.warm_started ? "1" : "0") + "\n";
+  return rows;
 }
 
 bool writeFile(const std::string& path, const std::string& text) {
@@ -56,7 +118,8 @@ bool writeFile(const std::string& path, const std::string& text) {
 int main(int argc, char** argv) {
   CLI::App app{"coopt_convergence: collocation accuracy versus step count"};
   std::vector<std::string> problems = {"brachistochrone", "mass_rail", "bat_perch"};
-  std::vector<std::string> transcriptions = {"trapezoid", "hermite-simpson", "lgl4"};
+  // lgl5 is left out by default: on the bat at 320 intervals it alone takes 4 to 8 minutes.
+  std::vector<std::string> transcriptions = {"trapezoid", "hermite-simpson", "lgl3", "lgl4"};
   std::vector<int> intervals = {10, 20, 40, 80, 160, 320};
   std::string out = "results/convergence";
   coopt::IpoptOptions ipopt;
@@ -91,7 +154,8 @@ int main(int argc, char** argv) {
 
   std::string csv =
       "problem,transcription,order,intervals,knots,nodes,status,iterations,wall_time_s,objective,reference,"
-      "reference_kind,objective_error,resim_error,max_defect,max_interval_error,sum_interval_error,tol\n";
+      "reference_kind,objective_error,resim_error,max_defect,max_interval_error,sum_interval_error,tol,on_branch,"
+      "warm_started\n";
   std::string orders = "problem,transcription,theory,objective_order,resim_order,residual_order,reference\n";
   const auto field = [](const coopt::OrderFit& f) {
     return std::isnan(f.order) ? std::string("nan") : num(f.order);
@@ -110,57 +174,15 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s / %s ...\n", name.c_str(), t.c_str());
       columns.push_back({t, coopt::runLadder(problem, coopt::parseTranscription(t), intervals, ipopt)});
     }
-    // The reference: the closed form, or else the finest successful solve of the
-    // highest-order transcription asked for.
-    double reference = problem.exact_objective;
-    std::string kind = "exact", label = problem.exact_objective_source;
-    if (std::isnan(reference)) {
-      kind = "finest";
-      int best_order = -1, best_intervals = -1;
-      for (const Column& c : columns) {
-        const int o = coopt::theoreticalOrder(coopt::parseTranscription(c.transcription));
-        for (const coopt::LadderRung& r : c.rungs)
-          if (r.success && (o > best_order || (o == best_order && r.intervals > best_intervals))) {
-            best_order = o;
-            best_intervals = r.intervals;
-            reference = r.objective;
-            label = c.transcription + ", " + std::to_string(r.intervals) + " intervals";
-          }
-      }
-    }
+    const Reference ref = findReference(problem, columns);
     for (const Column& c : columns) {
-      const coopt::Transcription t = coopt::parseTranscription(c.transcription);
-      std::vector<int> n;
-      std::vector<double> ej, er, ei, fj, fr, fi;
-      for (const coopt::LadderRung& r : c.rungs) {
-        const double err = std::abs(r.objective - reference);
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        n.push_back(r.intervals);
-        ej.push_back(r.success ? err : nan);
-        er.push_back(r.success ? r.resim_error : nan);
-        ei.push_back(r.success ? r.max_interval_error : nan);
-        // Floors below which the solver, not the mesh, sets the error. Ipopt's tol bounds
-        // each row's scaled residual, so the objective's error from it grows with the node
-        // count (measured on mass_rail, where lglN is exact: 2e-10 N / 10 at tol 1e-10);
-        // the integrator's tolerance is 1e-11.
-        fj.push_back(r.nodes * ipopt.tolerance * std::max(1.0, std::abs(reference)));
-        fr.push_back(1e-9);
-        fi.push_back(1e-8);
-        csv += name + "," + c.transcription + "," + std::to_string(coopt::theoreticalOrder(t)) + "," +
-               std::to_string(r.intervals) + "," + std::to_string(r.intervals + 1) + "," + std::to_string(r.nodes) +
-               "," + r.status + "," + std::to_string(r.iterations) + "," + num(r.wall_time) + "," +
-               num(r.objective) + "," + num(reference) + "," + kind + "," + num(err) + "," + num(r.resim_error) +
-               "," + num(r.max_defect) + "," + num(r.max_interval_error) + "," + num(r.sum_interval_error) + "," +
-               num(ipopt.tolerance) + "\n";
-      }
-      const coopt::OrderFit pj = coopt::observedOrder(n, ej, fj);
-      const coopt::OrderFit pr = coopt::observedOrder(n, er, fr);
-      const coopt::OrderFit pi = coopt::observedOrder(n, ei, fi);
-      orders += name + "," + c.transcription + "," + std::to_string(coopt::theoreticalOrder(t)) + "," + field(pj) +
-                "," + field(pr) + "," + field(pi) + "," + kind + "\n";
-      std::printf("%-16s %-16s %6d %-18s %-18s %-18s %s\n", name.c_str(), c.transcription.c_str(),
-                  coopt::theoreticalOrder(t), order(pj).c_str(), order(pr).c_str(), order(pi).c_str(),
-                  label.c_str());
+      const Fits f = fitOrders(c, ref, ipopt.tolerance);
+      csv += csvRows(name, c, ref, ipopt.tolerance);
+      const std::string theory = std::to_string(coopt::theoreticalOrder(coopt::parseTranscription(c.transcription)));
+      orders += name + "," + c.transcription + "," + theory + "," + field(f.objective) + "," + field(f.resim) + "," +
+                field(f.residual) + "," + ref.kind + "\n";
+      std::printf("%-16s %-16s %6s %-18s %-18s %-18s %s\n", name.c_str(), c.transcription.c_str(), theory.c_str(),
+                  order(f.objective).c_str(), order(f.resim).c_str(), order(f.residual).c_str(), ref.label.c_str());
       std::fflush(stdout);
     }
   }

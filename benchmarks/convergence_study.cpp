@@ -60,22 +60,33 @@ std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcriptio
   for (size_t i = 1; i < intervals.size(); ++i)
     if (std::abs(intervals[i] - home) < std::abs(intervals[anchor] - home)) anchor = i;
 
+  constexpr double kBranch = 1e-2;  // relative change of J between neighbouring rungs
   std::vector<Trajectory> solutions(intervals.size());
-  const auto solveAt = [&](size_t i, const Trajectory* from) {
-    rungs[i] = solveRung(problem, options, intervals[i], ipopt, from, &solutions[i]);
-    if (!rungs[i].success && from) rungs[i] = solveRung(problem, options, intervals[i], ipopt, nullptr, &solutions[i]);
+  // from: the rung whose solution starts this one (none: the problem's guess).
+  const auto solveAt = [&](size_t i, const LadderRung* from, const Trajectory* start) {
+    const auto near = [&](const LadderRung& r) {
+      return r.success && (!from || std::abs(r.objective - from->objective) <= kBranch * std::abs(from->objective));
+    };
+    rungs[i] = solveRung(problem, options, intervals[i], ipopt, start, &solutions[i]);
+    if (start && !near(rungs[i])) {
+      Trajectory cold_solution;
+      const LadderRung cold = solveRung(problem, options, intervals[i], ipopt, nullptr, &cold_solution);
+      if (cold.success && (!rungs[i].success || cold.objective < rungs[i].objective)) {
+        rungs[i] = cold;
+        solutions[i] = cold_solution;
+      }
+    }
+    rungs[i].on_branch = near(rungs[i]);
   };
-  solveAt(anchor, nullptr);
-  // Each neighbour's start is the nearest rung towards the anchor that succeeded.
-  const Trajectory* last = rungs[anchor].success ? &solutions[anchor] : nullptr;
-  for (size_t i = anchor + 1; i < intervals.size(); ++i) {
-    solveAt(i, last);
-    if (rungs[i].success) last = &solutions[i];
-  }
-  last = rungs[anchor].success ? &solutions[anchor] : nullptr;
-  for (size_t i = anchor; i-- > 0;) {
-    solveAt(i, last);
-    if (rungs[i].success) last = &solutions[i];
+  solveAt(anchor, nullptr, nullptr);
+  // Each rung starts from the nearest rung towards the anchor that is on the branch.
+  for (const int step : {+1, -1}) {
+    size_t from = anchor;
+    for (size_t i = anchor + step; i < intervals.size(); i += step) {  // size_t wraps below 0
+      const bool ok = rungs[from].on_branch;
+      solveAt(i, ok ? &rungs[from] : nullptr, ok ? &solutions[from] : nullptr);
+      if (rungs[i].on_branch) from = i;
+    }
   }
   return rungs;
 }
@@ -83,13 +94,27 @@ std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcriptio
 OrderFit observedOrder(const std::vector<int>& intervals, const std::vector<double>& errors,
                        const std::vector<double>& floors, int points) {
   OrderFit fit;
-  std::vector<std::pair<double, double>> use;  // (log N, log e), finest first
-  for (size_t i = intervals.size(); i-- > 0 && static_cast<int>(use.size()) < points;)
-    if (std::isfinite(errors[i]) && errors[i] > floors[i]) {
-      use.emplace_back(std::log(static_cast<double>(intervals[i])), std::log(errors[i]));
-      fit.from = intervals[i];
-      if (fit.to == 0) fit.to = intervals[i];
+  // The asymptotic stretch: from the coarsest mesh above its floor, each finer mesh must
+  // cut the error by at least sqrt(N_i / N_{i-1}) (order 1/2); it ends where one does not,
+  // or where the error reaches its floor.
+  std::vector<size_t> stretch;
+  for (size_t i = 0; i < intervals.size(); ++i) {
+    if (!std::isfinite(errors[i])) continue;  // a failed solve
+    const bool above = errors[i] > floors[i];
+    if (!stretch.empty()) {
+      const size_t j = stretch.back();
+      const double ratio = static_cast<double>(intervals[i]) / intervals[j];
+      if (!above || errors[j] / errors[i] < std::sqrt(ratio)) break;
     }
+    if (above) stretch.push_back(i);
+  }
+  std::vector<std::pair<double, double>> use;  // (log N, log e), finest first
+  for (size_t k = stretch.size(); k-- > 0 && static_cast<int>(use.size()) < points;) {
+    const size_t i = stretch[k];
+    use.emplace_back(std::log(static_cast<double>(intervals[i])), std::log(errors[i]));
+    fit.from = intervals[i];
+    if (fit.to == 0) fit.to = intervals[i];
+  }
   if (use.size() < 2) {
     fit.order = std::numeric_limits<double>::quiet_NaN();
     return fit;

@@ -4,10 +4,13 @@
 // A ladder solves the problem on each of a list of interval counts. It starts on the
 // rung nearest the problem's own default mesh, from the problem's guess (the mesh that
 // guess is known to work on), then climbs to finer meshes and descends to coarser ones,
-// each rung warm-started from its neighbour's solution resampled onto it; a rung whose
-// warm start fails is retried from the problem's guess. This keeps every rung on the
-// branch the default mesh finds: the bat perch has several local optima, and a coarse
-// mesh from a poor start would otherwise measure the distance between two of them.
+// each rung warm-started from its neighbour's solution resampled onto it. A rung whose
+// warm start fails, or lands more than 1% from its neighbour's objective, is retried from
+// the problem's guess, and the lower objective kept. This keeps the rungs on the branch
+// the default mesh finds: the bat perch has several local optima (lgl5 on 320 intervals,
+// warm-started from 160, converges to 334 ms beside 265.8), and a mesh that leaves the
+// branch would measure the distance between two optima, not a discretisation error. A
+// rung still more than 1% off is marked off the branch and left out of the fits.
 #pragma once
 
 #include <string>
@@ -24,6 +27,7 @@ struct LadderRung {
   std::string status;
   bool success = false;      ///< the solver converged (to tolerance or acceptably)
   bool warm_started = false;  ///< started from a neighbouring rung, not the problem's guess
+  bool on_branch = false;     ///< succeeded within 1% of the objective of the rung it started from
   int iterations = 0;
   double wall_time = 0.0, objective = 0.0;
   double resim_error = 0.0;  ///< max over states of the re-simulation error / state range
@@ -41,9 +45,11 @@ struct OrderFit {
 };
 
 /// The observed order p of errors e(N) ~ C N^-p: minus the least-squares slope of log e
-/// against log N over the `points` finest meshes whose error lies above its floor (the
-/// asymptotic part; below the floor the solver's tolerance, not the mesh, sets the error).
-/// Failed solves carry NaN errors and are skipped.
+/// against log N over the `points` finest meshes of the asymptotic stretch. The stretch
+/// runs from the coarsest mesh whose error lies above its floor for as long as each finer
+/// mesh stays above its floor and cuts the error by at least sqrt(N_i / N_{i-1}); below a
+/// floor, or where the error stops falling, the solver's tolerance, not the mesh, sets
+/// the error. Failed solves carry NaN errors and are skipped.
 OrderFit observedOrder(const std::vector<int>& intervals, const std::vector<double>& errors,
                        const std::vector<double>& floors, int points = 3);
 

@@ -4,7 +4,8 @@
 Reads the CSV written by the convergence benchmark (one row per problem,
 transcription and N) and draws, on log-log axes, the objective error, the scaled
 re-simulation error and the largest integrated residual against N, one line per
-transcription. Failed solves are hollow markers and are not joined; values that
+transcription. Failed solves, and solves that left the default mesh's branch of
+local optima (column on_branch = 0), are hollow markers and are not joined; values that
 are zero, negative, nan or inf are skipped. Dashed lines of slope -order in the
 first panel show each transcription's theoretical rate.
 
@@ -30,6 +31,12 @@ REQUIRED = ["problem", "transcription", "order", "intervals", "status", "referen
 PANELS = [("objective_error", None), ("resim_error", "re-simulation error (scaled)"),
           ("max_interval_error", "largest integrated residual")]
 SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
+
+
+def usable(r):
+    """Converged, and (when the CSV says) on the branch of the default mesh's optimum."""
+    return r["status"] in SUCCESS and r.get("on_branch", "1") == "1"
+
 MARKERS = "os^Dv<>ph*"
 
 
@@ -71,7 +78,7 @@ def draw_problem(axes, rows, problem, style):
         guides = []
         for name in names:
             colour, marker = style[name]
-            pts = sorted((r["intervals"], r[column], r["status"] in SUCCESS)
+            pts = sorted((r["intervals"], r[column], usable(r))
                          for r in rows if r["transcription"] == name)
             pts = [p for p in pts if math.isfinite(p[1]) and p[1] > 0]
             good = [p for p in pts if p[2]]
@@ -106,9 +113,9 @@ def draw_problem(axes, rows, problem, style):
     handles = [Line2D([], [], color=style[n][0], marker=style[n][1],
                       label=f"{n} (order {orders[n]})")
                for n in names]
-    if any(r["status"] not in SUCCESS for r in rows):
+    if not all(usable(r) for r in rows):
         handles.append(Line2D([], [], color="grey", marker="o", linestyle="none",
-                              markerfacecolor="none", label="failed solve"))
+                              markerfacecolor="none", label="failed or off-branch solve"))
     axes[-1].legend(handles=handles, fontsize="small", loc="upper left",
                     bbox_to_anchor=(1.02, 1))
 

@@ -28,6 +28,11 @@ TEST(ObservedOrder, FitsTheFinestPointsAboveTheFloor) {
   e.front() = 1.0;
   e.back() = 3.0 * std::pow(160, -4.0);
   EXPECT_NEAR(observedOrder(n, e, none).order, 4.0, 1e-12);
+  // Errors that stop falling (the solver's floor) end the stretch.
+  EXPECT_TRUE(std::isnan(observedOrder({10, 20, 40}, {2e-10, 4e-10, 8e-10}, {0.0, 0.0, 0.0}).order));
+  fit = observedOrder({10, 20, 40, 80}, {1e-4, 1e-6, 1e-8, 0.9e-8}, {0.0, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(fit.order, std::log2(100.0), 1e-12);
+  EXPECT_EQ(fit.to, 40);
   // Failed solves (NaN) are skipped; one usable point is no order.
   EXPECT_TRUE(std::isnan(observedOrder({10, 20}, {1e-3, std::nan("")}, {0.0, 0.0}).order));
 }
@@ -41,6 +46,7 @@ TEST(ConvergenceLadder, WarmStartsFromTheDefaultMeshOutwards) {
   double previous = 1e9;
   for (const LadderRung& r : rungs) {
     ASSERT_TRUE(r.success) << r.intervals << ": " << r.status;
+    EXPECT_TRUE(r.on_branch) << r.intervals;
     EXPECT_EQ(r.warm_started, r.intervals != 20) << r.intervals;  // 20 is nearest the default 20 intervals
     EXPECT_GT(r.objective, p.exact_objective) << r.intervals;
     EXPECT_LT(r.objective, previous) << r.intervals;
