@@ -60,15 +60,21 @@ std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcriptio
   for (size_t i = 1; i < intervals.size(); ++i)
     if (std::abs(intervals[i] - home) < std::abs(intervals[anchor] - home)) anchor = i;
 
-  constexpr double kBranch = 1e-2;  // relative change of J between neighbouring rungs
+  // A rung is on the branch of the rung it started from when its objective moved by at
+  // most 1%, or by at most 8 times what that rung's own objective moved (a second-order
+  // transcription's change grows 4 times per halving; on coarse meshes it exceeds 1%).
+  constexpr double kBranch = 1e-2, kGrowth = 8.0;
   std::vector<Trajectory> solutions(intervals.size());
+  std::vector<double> moved(intervals.size(), 0.0);  // |J_i - J_from|
   // from: the rung whose solution starts this one (none: the problem's guess).
-  const auto solveAt = [&](size_t i, const LadderRung* from, const Trajectory* start) {
+  const auto solveAt = [&](size_t i, const size_t* from) {
     const auto near = [&](const LadderRung& r) {
-      return r.success && (!from || std::abs(r.objective - from->objective) <= kBranch * std::abs(from->objective));
+      if (!from) return r.success;
+      const double change = std::abs(r.objective - rungs[*from].objective);
+      return r.success && change <= std::max(kBranch * std::abs(rungs[*from].objective), kGrowth * moved[*from]);
     };
-    rungs[i] = solveRung(problem, options, intervals[i], ipopt, start, &solutions[i]);
-    if (start && !near(rungs[i])) {
+    rungs[i] = solveRung(problem, options, intervals[i], ipopt, from ? &solutions[*from] : nullptr, &solutions[i]);
+    if (from && !near(rungs[i])) {
       Trajectory cold_solution;
       const LadderRung cold = solveRung(problem, options, intervals[i], ipopt, nullptr, &cold_solution);
       if (cold.success && (!rungs[i].success || cold.objective < rungs[i].objective)) {
@@ -77,14 +83,14 @@ std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcriptio
       }
     }
     rungs[i].on_branch = near(rungs[i]);
+    if (from) moved[i] = std::abs(rungs[i].objective - rungs[*from].objective);
   };
-  solveAt(anchor, nullptr, nullptr);
+  solveAt(anchor, nullptr);
   // Each rung starts from the nearest rung towards the anchor that is on the branch.
   for (const int step : {+1, -1}) {
     size_t from = anchor;
     for (size_t i = anchor + step; i < intervals.size(); i += step) {  // size_t wraps below 0
-      const bool ok = rungs[from].on_branch;
-      solveAt(i, ok ? &rungs[from] : nullptr, ok ? &solutions[from] : nullptr);
+      solveAt(i, rungs[from].on_branch ? &from : nullptr);
       if (rungs[i].on_branch) from = i;
     }
   }

@@ -5,12 +5,13 @@
 // rung nearest the problem's own default mesh, from the problem's guess (the mesh that
 // guess is known to work on), then climbs to finer meshes and descends to coarser ones,
 // each rung warm-started from its neighbour's solution resampled onto it. A rung whose
-// warm start fails, or lands more than 1% from its neighbour's objective, is retried from
-// the problem's guess, and the lower objective kept. This keeps the rungs on the branch
+// warm start fails, or whose objective moves from its neighbour's by more than 1% and
+// more than 8 times the neighbour's own move, is retried from the problem's guess, and
+// the lower objective kept. This keeps the rungs on the branch
 // the default mesh finds: the bat perch has several local optima (lgl5 on 320 intervals,
 // warm-started from 160, converges to 334 ms beside 265.8), and a mesh that leaves the
 // branch would measure the distance between two optima, not a discretisation error. A
-// rung still more than 1% off is marked off the branch and left out of the fits.
+// rung that still moved that far is marked off the branch and left out of the fits.
 #pragma once
 
 #include <string>
@@ -27,7 +28,7 @@ struct LadderRung {
   std::string status;
   bool success = false;      ///< the solver converged (to tolerance or acceptably)
   bool warm_started = false;  ///< started from a neighbouring rung, not the problem's guess
-  bool on_branch = false;     ///< succeeded within 1% of the objective of the rung it started from
+  bool on_branch = false;     ///< succeeded near the objective of the rung it started from (see above)
   int iterations = 0;
   double wall_time = 0.0, objective = 0.0;
   double resim_error = 0.0;  ///< max over states of the re-simulation error / state range
