@@ -46,6 +46,29 @@ list(LENGTH rows nrows)
 if(NOT nrows EQUAL 82)
   message(FATAL_ERROR "trajectory.csv has ${nrows} lines, expected a header and 81 knots")
 endif()
+# The error estimate: one residual per interval, its maximum and sum in the file and the summary.
+expect_in("${out}" "residual      max ")
+string(JSON nresidual LENGTH "${first}" residual_error per_interval)
+string(JSON rmax GET "${first}" residual_error max)
+string(JSON defect GET "${first}" max_defect)
+if(NOT nresidual EQUAL 80 OR rmax LESS_EQUAL 0 OR rmax GREATER 1e-3 OR defect GREATER 1e-6)
+  message(FATAL_ERROR "unexpected error estimate: ${nresidual} intervals, max ${rmax}, defect ${defect}")
+endif()
+
+# Another transcription: lgl4 writes its interior nodes too (20 intervals x 3 + 1 rows).
+run(0 ${COOPT} solve brachistochrone --transcription lgl4 --out ${WORK}/lgl4)
+expect_in("${out}" "lgl4")
+file(READ ${WORK}/lgl4/solution.json lgl4_json)
+string(JSON transcription GET "${lgl4_json}" collocation transcription)
+string(JSON nnodes LENGTH "${lgl4_json}" t)
+string(JSON nknots GET "${lgl4_json}" collocation knots)
+if(NOT transcription STREQUAL "lgl4" OR NOT nnodes EQUAL 61 OR NOT nknots EQUAL 21)
+  message(FATAL_ERROR "unexpected lgl4 solution.json: ${transcription}, ${nnodes} nodes, ${nknots} knots")
+endif()
+run(2 ${COOPT} solve brachistochrone --transcription lgl9)
+expect_in("${err}" "lgl9")
+# The trapezoid's error at the default 21 knots is caught by the re-simulation.
+run(3 ${COOPT} solve brachistochrone --transcription trapezoid --out ${WORK}/trapezoid)
 
 # A failed solve (iteration limit) exits 1 and leaves the earlier result untouched.
 run(1 ${COOPT} solve bat_perch --max-iter 5 --out ${WORK}/good)

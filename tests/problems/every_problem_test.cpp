@@ -87,15 +87,23 @@ TEST_P(EveryProblem, PlantJacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST_P(EveryProblem, NlpJacobianMatchesFiniteDifferencesInBothFormulations) {
-  for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented}) {
-    CollocationOptions options;
-    options.knots = 4;
-    options.formulation = f;
-    DesignCollocation nlp(problem(), options);
-    testing::expectJacobianMatchesFiniteDifferences(nlp, nlp.initialPoint(), toString(f) + " at the guess");
-    testing::expectJacobianMatchesFiniteDifferences(nlp, testing::randomPointWithin(nlp, 5), toString(f) + " random");
-  }
+// Every transcription in both formulations, with the transcription's own cost quadrature,
+// at the guess and at a random point: constraint Jacobian and objective gradient.
+TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) {
+  for (const std::string& t : transcriptionNames())
+    for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented}) {
+      CollocationOptions options;
+      options.knots = 4;
+      options.formulation = f;
+      options.transcription = parseTranscription(t);
+      options.quadrature = CostQuadrature::kCollocation;
+      DesignCollocation nlp(problem(), options);
+      const std::string what = t + ", " + toString(f);
+      testing::expectJacobianMatchesFiniteDifferences(nlp, nlp.initialPoint(), what + " at the guess");
+      const Eigen::VectorXd z = testing::randomPointWithin(nlp, 5);
+      testing::expectJacobianMatchesFiniteDifferences(nlp, z, what + " random");
+      testing::expectGradientMatchesFiniteDifferences(nlp, z, what + " random");
+    }
 }
 
 // From its default guess with its default options, each problem solves, meets its
