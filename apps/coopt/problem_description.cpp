@@ -57,7 +57,8 @@ void describeProblem(std::ostream& out, const TrajectoryProblem& p) {
   out << "cost: " << (p.cost_description.empty() ? "(not described)" : p.cost_description) << "\n";
   out << "duration: [" << number(p.min_duration) << ", " << number(p.max_duration)
       << "] s; free steps within [" << number(p.min_step) << ", " << number(p.max_step) << "] s\n";
-  out << "defaults: " << p.defaults.knots << " knots, " << toString(p.defaults.formulation)
+  out << "defaults: " << p.defaults.knots << " knots, " << toString(p.defaults.transcription) << ", "
+      << toString(p.defaults.formulation)
       << " parameters, " << toString(p.defaults.time_steps) << " steps, "
       << toString(p.defaults.quadrature) << " quadrature\n";
   out << "verification: " << states[p.headline_state] << " within " << number(p.headline_tolerance)
