@@ -103,7 +103,7 @@ void BM_NlpConstraintsAndJacobian(benchmark::State& state, coopt::ParamFormulati
   std::vector<double> jac(nlp.jacobianRows().size());
   bool ok = true;
   long iteration = 0;
-  const long jacobians_before = nlp.knotJacobianEvaluations();
+  const long jacobians_before = nlp.nodeJacobianEvaluations();
   for (auto _ : state) {
     const double* zi = z[iteration++ & 1].data();
     ok = nlp.constraints(zi, g.data()) && ok;
@@ -115,7 +115,7 @@ void BM_NlpConstraintsAndJacobian(benchmark::State& state, coopt::ParamFormulati
   if (!ok) state.SkipWithError("constraints or jacobianValues returned false");
   // Knot Jacobian evaluations per iteration: numKnots() when the cache hid nothing.
   state.counters["knot_jacobians_per_iter"] =
-      iteration > 0 ? static_cast<double>(nlp.knotJacobianEvaluations() - jacobians_before) /
+      iteration > 0 ? static_cast<double>(nlp.nodeJacobianEvaluations() - jacobians_before) /
                           static_cast<double>(iteration)
                     : 0.0;
   state.counters["nonzeros"] = static_cast<double>(jac.size());

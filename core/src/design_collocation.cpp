@@ -119,7 +119,7 @@ void DesignCollocation::buildJacobianPattern() {
 bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
   const bool same = cached_z_.size() == static_cast<size_t>(num_vars_) &&
                     std::equal(cached_z_.begin(), cached_z_.end(), z);
-  if (same && (cached_jacobians_ || (cached_values_ && !with_jacobian))) return knots_finite_;
+  if (same && (cached_jacobians_ || (cached_values_ && !with_jacobian))) return nodes_finite_;
   cached_z_.assign(z, z + num_vars_);
   const double* p = params(z);
   bool finite = true;
@@ -128,7 +128,7 @@ bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
     const double* u = x + nx_;
     if (with_jacobian) {
       plant_->dynamicsJacobian(x, u, p, node_[n].f.data(), node_[n].jacobian);
-      ++knot_jacobian_evals_;
+      ++node_jacobian_evals_;
       finite = finite && node_[n].jacobian.allFinite();
     } else {
       plant_->dynamics(x, u, p, node_[n].f.data());
@@ -140,7 +140,7 @@ bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
   }
   cached_values_ = true;
   cached_jacobians_ = with_jacobian;
-  knots_finite_ = finite;
+  nodes_finite_ = finite;
   return finite;
 }
 

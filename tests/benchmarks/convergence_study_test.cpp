@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "brachistochrone/brachistochrone.h"
 #include "mass_rail/mass_rail.h"
 
 namespace coopt {
@@ -54,6 +55,34 @@ TEST(ConvergenceLadder, WarmStartsFromTheDefaultMeshOutwards) {
   }
   EXPECT_EQ(rungs[0].intervals, 10);
   EXPECT_EQ(rungs[2].intervals, 40);
+}
+
+// The brachistochrone's t_f against the cycloid converges at each transcription's
+// theoretical order (issue 4's criterion: within 0.5), on meshes above the solver's floor
+// at tol 1e-10. Measured: trapezoid 1.99, hermite-simpson 4.00, lgl3 4.00, lgl4 5.68.
+TEST(ConvergenceLadder, BrachistochroneTimeConvergesAtTheTheoreticalOrders) {
+  const TrajectoryProblem p = brachistochrone::makeProblem();
+  IpoptOptions ipopt;
+  ipopt.tolerance = 1e-10;
+  const struct {
+    Transcription transcription;
+    std::vector<int> intervals;
+  } cases[] = {{Transcription::kTrapezoid, {40, 80, 160}},
+               {Transcription::kHermiteSimpson, {10, 20, 40}},
+               {Transcription::kLobatto3, {10, 20}},
+               {Transcription::kLobatto4, {3, 4, 6}}};
+  for (const auto& c : cases) {
+    const std::vector<LadderRung> rungs = runLadder(p, c.transcription, c.intervals, ipopt);
+    std::vector<double> errors;
+    for (const LadderRung& r : rungs) {
+      ASSERT_TRUE(r.on_branch) << toString(c.transcription) << " " << r.intervals << ": " << r.status;
+      errors.push_back(std::abs(r.objective - p.exact_objective));
+    }
+    const OrderFit fit = observedOrder(c.intervals, errors, std::vector<double>(errors.size(), 1e-11));
+    EXPECT_NEAR(fit.order, theoreticalOrder(c.transcription), 0.5) << toString(c.transcription);
+    EXPECT_EQ(fit.from, c.intervals.front()) << toString(c.transcription);
+    EXPECT_EQ(fit.to, c.intervals.back()) << toString(c.transcription);
+  }
 }
 
 }  // namespace

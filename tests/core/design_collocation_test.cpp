@@ -76,23 +76,29 @@ TEST(DesignCollocation, InputCostGradientForEveryTranscription) {
     }
 }
 
-TEST(DesignCollocation, EvaluatesEachKnotOncePerPoint) {
-  CollocationOptions options;
-  options.knots = 7;
-  DesignCollocation nlp(bat_perch::makeProblem(), options);
-  const Eigen::VectorXd z = nlp.initialPoint();
-  std::vector<double> jac(nlp.jacobianRows().size());
-  Eigen::VectorXd g(nlp.numConstraints()), grad(nlp.numVariables());
-  double f = 0;
-  ASSERT_TRUE(nlp.jacobianValues(z.data(), jac.data()));
-  ASSERT_TRUE(nlp.objectiveGradient(z.data(), grad.data()));
-  ASSERT_TRUE(nlp.constraints(z.data(), g.data()));
-  ASSERT_TRUE(nlp.objective(z.data(), f));
-  EXPECT_EQ(nlp.knotJacobianEvaluations(), 7);
-  Eigen::VectorXd z2 = z;
-  z2(0) += 1e-3;
-  ASSERT_TRUE(nlp.jacobianValues(z2.data(), jac.data()));
-  EXPECT_EQ(nlp.knotJacobianEvaluations(), 14);
+// Each node's Jet Jacobian once per point, shared by the intervals that touch it: 7 knots,
+// and for lgl4 the 12 interior nodes of its 6 intervals too.
+TEST(DesignCollocation, EvaluatesEachNodeOncePerPoint) {
+  for (const auto& [transcription, nodes] : {std::pair{Transcription::kHermiteSimpson, 7},
+                                             std::pair{Transcription::kLobatto4, 19}}) {
+    CollocationOptions options;
+    options.knots = 7;
+    options.transcription = transcription;
+    DesignCollocation nlp(bat_perch::makeProblem(), options);
+    const Eigen::VectorXd z = nlp.initialPoint();
+    std::vector<double> jac(nlp.jacobianRows().size());
+    Eigen::VectorXd g(nlp.numConstraints()), grad(nlp.numVariables());
+    double f = 0;
+    ASSERT_TRUE(nlp.jacobianValues(z.data(), jac.data()));
+    ASSERT_TRUE(nlp.objectiveGradient(z.data(), grad.data()));
+    ASSERT_TRUE(nlp.constraints(z.data(), g.data()));
+    ASSERT_TRUE(nlp.objective(z.data(), f));
+    EXPECT_EQ(nlp.nodeJacobianEvaluations(), nodes) << toString(transcription);
+    Eigen::VectorXd z2 = z;
+    z2(0) += 1e-3;
+    ASSERT_TRUE(nlp.jacobianValues(z2.data(), jac.data()));
+    EXPECT_EQ(nlp.nodeJacobianEvaluations(), 2 * nodes) << toString(transcription);
+  }
 }
 
 TEST(DesignCollocation, SizesFollowTheFormulation) {

@@ -81,7 +81,7 @@ class DesignCollocation final : public Nlp {
   Eigen::VectorXd paramSpread(const double* z) const;
 
   /// Number of node dynamics evaluations with a Jacobian so far (for tests and benchmarks).
-  long knotJacobianEvaluations() const { return knot_jacobian_evals_; }
+  long nodeJacobianEvaluations() const { return node_jacobian_evals_; }
 
  private:
   int stride() const { return nx_ + nu_; }
@@ -115,8 +115,8 @@ class DesignCollocation final : public Nlp {
   Eigen::RowVectorXd interval_cost_row_;  // d(interval cost)/d[w p h]
   Eigen::VectorXd warm_start_;  // empty: start from the problem's guess
   std::vector<double> cached_z_;
-  bool cached_values_ = false, cached_jacobians_ = false, knots_finite_ = false;
-  long knot_jacobian_evals_ = 0;
+  bool cached_values_ = false, cached_jacobians_ = false, nodes_finite_ = false;
+  long node_jacobian_evals_ = 0;
 };
 
 }  // namespace coopt
