@@ -12,6 +12,7 @@
 
 #include "coopt/collocation_options.h"
 #include "coopt/cost.h"
+#include "coopt/drawing.h"
 #include "coopt/plant.h"
 #include "coopt/trajectory.h"
 
@@ -61,6 +62,8 @@ struct TrajectoryProblem {
   /// benchmarks measure the discretisation error against it, nothing else reads it.
   double exact_objective = std::numeric_limits<double>::quiet_NaN();
   std::string exact_objective_source;   ///< where exact_objective comes from, for reports
+  /// The robot's outlines at a state, for figures and animations (coopt/drawing.h); may be empty.
+  Drawing drawing;
   /// A guess for a given number of knots; must not use the answer.
   std::function<Trajectory(int knots)> initial_guess;
 };
