@@ -2,9 +2,12 @@
 //   coopt list [--plugin LIB]...
 //   coopt describe NAME [--plugin LIB]...
 //   coopt solve NAME [--plugin LIB]... [--knots K] [--formulation shared|augmented] [--time-steps equal|free]
-//                    [--transcription NAME] [--quadrature trapezoid|collocation] [--out DIR] [--ipopt NAME=VALUE]...
-// Exit status: 0 solved and verified, 1 the solver failed, 2 bad input,
-// 3 solved but the re-simulation disagrees with the collocation.
+//                    [--transcription NAME] [--quadrature trapezoid|collocation] [--out DIR] [--plot]
+//                    [--ipopt NAME=VALUE]...
+//   coopt plot DIR
+// Exit status: 0 solved and verified (or plotted), 1 the solver failed, 2 bad input,
+// 3 solved but the re-simulation disagrees with the collocation, 4 solved and written but
+// the figures could not be made.
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -14,12 +17,13 @@
 
 #include "coopt/plugin.h"
 #include "coopt/problem_registry.h"
+#include "plot_runner.h"
 #include "problem_description.h"
 #include "solve_summary.h"
 
 namespace {
 
-enum ExitCode { kSolved = 0, kSolverFailed = 1, kBadInput = 2, kVerificationFailed = 3 };
+enum ExitCode { kSolved = 0, kSolverFailed = 1, kBadInput = 2, kVerificationFailed = 3, kPlotFailed = 4 };
 
 // The built-in problems plus those of each plugin; throws std::invalid_argument.
 coopt::ProblemRegistry problemsWith(const std::vector<std::string>& plugins) {
@@ -69,6 +73,7 @@ struct SolveArgs {
   std::string transcription, formulation, time_steps, quadrature;  // empty: the problem's default
   coopt::IpoptOptions ipopt;
   std::vector<std::string> raw;
+  bool plot = false;
 };
 
 int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
@@ -117,6 +122,10 @@ int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
     return kBadInput;
   }
   std::cout << "wrote         " << a.out << "/solution.json, " << a.out << "/trajectory.csv\n";
+  if (a.plot && coopt::runPlot(a.out) != 0) {
+    std::cerr << "coopt: the solution is written, but its figures could not be made\n";
+    return kPlotFailed;
+  }
   return kSolved;
 }
 
@@ -145,6 +154,10 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--quadrature", a.quadrature, "running-cost quadrature (default: the problem's)")
       ->check(CLI::IsMember({"trapezoid", "collocation"}));
   solve_cmd->add_option("--out", a.out, "output directory")->capture_default_str();
+  solve_cmd->add_flag("--plot", a.plot, "also write the figures, the animation and report.html (as coopt plot DIR)");
+  CLI::App* plot_cmd = app.add_subcommand("plot", "figures, animation and report.html from DIR/solution.json");
+  std::string plot_dir;
+  plot_cmd->add_option("dir", plot_dir, "a directory written by coopt solve")->required();
   solve_cmd->add_option("--tol", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
   solve_cmd->add_option("--max-iter", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
   solve_cmd->add_option("--hessian", a.ipopt.hessian_approximation, "Hessian approximation")
@@ -161,6 +174,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kSolved : kBadInput;
   }
+  if (plot_cmd->parsed()) return coopt::runPlot(plot_dir);
   coopt::ProblemRegistry registry;
   try {
     registry = problemsWith(plugins);

@@ -7,6 +7,24 @@
 #include "coopt/residual_error.h"
 
 namespace coopt {
+namespace {
+
+// The drawing at 61 instants equally spaced over [0, t_f], on the collocated trajectory.
+std::vector<DrawingFrame> drawFrames(const Drawing& drawing, const CollocatedTrajectory& c) {
+  constexpr int kFrames = 61;
+  const int nx = c.plant().numStates(), nu = c.plant().numInputs();
+  Eigen::VectorXd x(nx), xdot(nx), u(nu);
+  const double tf = c.knotTime(c.numIntervals());
+  std::vector<DrawingFrame> frames;
+  for (int k = 0; k < kFrames; ++k) {
+    const double t = tf * k / (kFrames - 1);
+    c.evaluate(c.intervalAt(t), t, x, xdot, u);
+    frames.push_back({t, drawing(x, c.nodes().p)});
+  }
+  return frames;
+}
+
+}  // namespace
 
 SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOptions& collocation,
                           const IpoptOptions& ipopt, const VerificationOptions& verification,
@@ -39,6 +57,15 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   r.gradient_evaluations = out.solver.gradient_evaluations;
   r.constraint_evaluations = out.solver.constraint_evaluations;
   r.jacobian_evaluations = out.solver.jacobian_evaluations;
+  r.state_units = problem.state_units;
+  r.input_units = problem.input_units;
+  r.param_units = problem.param_units;
+  r.state_bounds = problem.state_bounds;
+  r.input_bounds = problem.input_bounds;
+  r.param_bounds = problem.param_bounds;
+  r.param_unit = problem.param_unit;
+  r.headline_unit = problem.headline_unit;
+  r.param_display_scale = problem.param_display_scale;
   r.headline_state = r.state_names[problem.headline_state];
   r.headline_tolerance = problem.headline_tolerance;
   if (out.solver.z.size() != nlp.numVariables()) return out;  // Ipopt stopped before iterating
@@ -52,6 +79,7 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   const CollocatedTrajectory collocated(problem.plant, r.options.transcription, r.trajectory);
   r.residual = integratedResidual(collocated);
   r.verification = verifyOpenLoop(collocated, verification);
+  if (problem.drawing) r.frames = drawFrames(problem.drawing, collocated);
   r.headline_error = r.verification.max_state_error(problem.headline_state);
   r.verified = r.verification.finite && r.headline_error <= problem.headline_tolerance;
   return out;

@@ -29,6 +29,12 @@ CollocatedTrajectory::CollocatedTrajectory(std::shared_ptr<const Plant> plant, T
   }
 }
 
+int CollocatedTrajectory::intervalAt(double t) const {
+  int i = 0;
+  while (i + 1 < intervals_ && t >= knotTime(i + 1)) ++i;
+  return i;
+}
+
 void CollocatedTrajectory::evaluate(int interval, double t, Eigen::Ref<Eigen::VectorXd> x,
                                     Eigen::Ref<Eigen::VectorXd> xdot, Eigen::Ref<Eigen::VectorXd> u) const {
   const int first = interval * (nodesPerInterval() - 1);

@@ -29,6 +29,11 @@ VerificationReport verifyOpenLoop(const CollocatedTrajectory& c, const Verificat
   State x(nx);
   for (int i = 0; i < nx; ++i) x[i] = nodes.x(0, i);
   Eigen::VectorXd xc(nx), xdot(nx), u(nu);
+  const int samples = c.numIntervals() * (options.samples_per_interval + 1);
+  report.sample_t.setZero(samples);
+  report.sample_x.setZero(samples, nx);
+  report.sample_x_collocation.setZero(samples, nx);
+  int sample = 0;
   for (int k = 0; k < c.numIntervals(); ++k) {
     const double t0 = c.knotTime(k), t1 = c.knotTime(k + 1), h = t1 - t0;
     // The transcription's input on this interval only: the integrator restarts at each knot.
@@ -42,6 +47,11 @@ VerificationReport verifyOpenLoop(const CollocatedTrajectory& c, const Verificat
     times.back() = t1;
     auto observe = [&](const State& s, double t) {
       c.evaluate(k, t, xc, xdot, u);
+      if (sample < samples) {
+        report.sample_t(sample) = t;
+        report.sample_x.row(sample) = Eigen::Map<const Eigen::RowVectorXd>(s.data(), nx);
+        report.sample_x_collocation.row(sample++) = xc.transpose();
+      }
       for (int i = 0; i < nx; ++i) {
         const double e = std::abs(s[i] - xc(i));
         report.max_state_error(i) = std::isnan(e) ? e : std::max(report.max_state_error(i), e);

@@ -28,6 +28,20 @@ json rows(const Eigen::MatrixXd& m) {
 
 json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
+json frames(const std::vector<DrawingFrame>& frames) {
+  json out = json::array();
+  for (const DrawingFrame& f : frames) {
+    json bodies = json::array();
+    for (const Body& b : f.bodies) {
+      json points = json::array();
+      for (const Eigen::Vector2d& q : b.points) points.push_back({q(0), q(1)});
+      bodies.push_back({{"name", b.name}, {"filled", b.filled}, {"points", points}});
+    }
+    out.push_back({{"t", f.t}, {"bodies", bodies}});
+  }
+  return out;
+}
+
 json toJson(const SolutionRecord& s) {
   json j;
   j["problem"] = s.problem;
@@ -60,6 +74,17 @@ json toJson(const SolutionRecord& s) {
                          {"sum", s.residual.sum},
                          {"definition", "max over states of the integral of |x' - f(x, u, alpha)| over the "
                                         "interval, divided by the state's range over the nodes"}};
+  j["bounds"] = {{"state_lower", vec(s.state_bounds.lower)}, {"state_upper", vec(s.state_bounds.upper)},
+                 {"input_lower", vec(s.input_bounds.lower)}, {"input_upper", vec(s.input_bounds.upper)},
+                 {"param_lower", vec(s.param_bounds.lower)}, {"param_upper", vec(s.param_bounds.upper)}};
+  j["units"] = {{"states", s.state_units}, {"inputs", s.input_units}, {"params", s.param_units}};
+  j["display"] = {{"param_unit", s.param_unit}, {"param_scale", s.param_display_scale},
+                  {"headline_unit", s.headline_unit}};
+  if (s.verification.sample_t.size() > 0)
+    j["resimulation"] = {{"t", vec(s.verification.sample_t)},
+                         {"x", rows(s.verification.sample_x)},
+                         {"x_collocation", rows(s.verification.sample_x_collocation)}};
+  if (!s.frames.empty()) j["drawing"] = {{"frames", frames(s.frames)}};
   j["verification"] = {{"headline_state", s.headline_state},
                        {"headline_error", s.headline_error},
                        {"tolerance", s.headline_tolerance},

@@ -1,1 +1,1 @@
-coopt_add_problem(bat_perch SOURCES bat_perch.cpp)
+coopt_add_problem(bat_perch SOURCES bat_perch.cpp bat_drawing.cpp)

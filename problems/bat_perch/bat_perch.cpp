@@ -4,6 +4,7 @@
 #include <limits>
 #include <memory>
 
+#include "bat_perch/bat_drawing.h"
 #include "bat_perch/bat_plant.h"
 #include "coopt/autodiff_plant.h"
 
@@ -29,7 +30,10 @@ TrajectoryProblem makeProblem() {
   TrajectoryProblem p;
   p.name = "bat_perch";
   p.description = "minimum-time inverted perch of the 6-DoF bat robot, link masses as design (thesis ch. 4)";
-  p.plant = std::make_shared<AutoDiffPlant<BatDynamics>>();
+  const BatDynamics dynamics;
+  p.plant = std::make_shared<AutoDiffPlant<BatDynamics>>(dynamics);
+  // Side view drawn with the plant's own dimensions; first point the trunk CoM (fig. 4.3).
+  p.drawing = [dynamics](const Eigen::VectorXd& x, const Eigen::VectorXd&) { return drawBat(dynamics, x); };
 
   // Table 4.1: q_y, b_x, b_z, q_fl, q_t, q_m, then six free rates.
   p.state_bounds.lower.resize(12);

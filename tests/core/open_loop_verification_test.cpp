@@ -22,6 +22,11 @@ TEST_P(OpenLoopVerificationTest, ExactTrajectoryReplaysExactly) {
   ASSERT_TRUE(r.finite);
   EXPECT_LT(r.max_state_error.maxCoeff(), 1e-9);
   EXPECT_LT(r.final_state_error.maxCoeff(), 1e-9);
+  // The samples kept for figures: 9 per interval (8 steps, both ends), in time order.
+  ASSERT_EQ(r.sample_t.size(), 6 * 9);
+  EXPECT_DOUBLE_EQ(r.sample_t(r.sample_t.size() - 1), 1.5);
+  EXPECT_LT((r.sample_x - r.sample_x_collocation).cwiseAbs().maxCoeff(), 1e-9);
+  for (Eigen::Index i = 1; i < r.sample_t.size(); ++i) EXPECT_GE(r.sample_t(i), r.sample_t(i - 1));
 }
 
 TEST_P(OpenLoopVerificationTest, WrongParameterShowsUp) {

@@ -29,6 +29,13 @@ SolutionRecord sample() {
   r.headline_state = "q";
   r.headline_error = 1e-6;
   r.verified = true;
+  r.state_bounds = Box{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0)};
+  r.input_bounds = Box{Eigen::VectorXd::Constant(1, -3.0), Eigen::VectorXd::Constant(1, 3.0)};
+  r.param_bounds = Box{Eigen::VectorXd::Constant(1, 0.1), Eigen::VectorXd::Constant(1, 0.5)};
+  r.verification.sample_t = Eigen::Vector2d(0.0, 1.0);
+  r.verification.sample_x = Eigen::MatrixXd::Random(2, 2);
+  r.verification.sample_x_collocation = Eigen::MatrixXd::Random(2, 2);
+  r.frames = {DrawingFrame{0.5, {Body{"cart", {Eigen::Vector2d(0.1, 0.0), Eigen::Vector2d(0.3, 0.2)}, true}}}};
   return r;
 }
 
@@ -48,6 +55,15 @@ TEST(SolutionFiles, WritesJsonAndCsvWithoutLeftovers) {
   EXPECT_DOUBLE_EQ(j["params"][0].get<double>(), 0.25);
   EXPECT_EQ(j["state_names"][1], "v");
   EXPECT_DOUBLE_EQ(j["verification"]["headline_error"].get<double>(), 1e-6);
+  // What the figures need: bounds, the re-simulation's samples, the drawing's frames.
+  EXPECT_DOUBLE_EQ(j["bounds"]["state_upper"][1].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(j["bounds"]["param_lower"][0].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(j["resimulation"]["x"][1][0].get<double>(), r.verification.sample_x(1, 0));
+  EXPECT_DOUBLE_EQ(j["resimulation"]["x_collocation"][0][1].get<double>(), r.verification.sample_x_collocation(0, 1));
+  EXPECT_DOUBLE_EQ(j["drawing"]["frames"][0]["t"].get<double>(), 0.5);
+  EXPECT_EQ(j["drawing"]["frames"][0]["bodies"][0]["name"], "cart");
+  EXPECT_TRUE(j["drawing"]["frames"][0]["bodies"][0]["filled"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["drawing"]["frames"][0]["bodies"][0]["points"][1][1].get<double>(), 0.2);
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir / "nested")) {
     ++files;

@@ -35,6 +35,9 @@ class CollocatedTrajectory {
   /// Start of interval i (i = numIntervals() gives t_f).
   double knotTime(int i) const { return nodes_.t(i * (nodesPerInterval() - 1)); }
 
+  /// The interval that holds time t (the first or last for t outside [0, t_f]).
+  int intervalAt(double t) const;
+
   /// The polynomial's state x, its time derivative xdot and the input u at time t, read
   /// on interval i (t is not clamped to it).
   void evaluate(int interval, double t, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xdot,

@@ -31,6 +31,11 @@ struct VerificationReport {
   Eigen::VectorXd max_state_error;    ///< per state, largest |x_sim - x_colloc| over all samples
   Eigen::VectorXd final_state_error;  ///< per state, |x_sim(t_f) - x_N|
   bool finite = false;                ///< false if the simulation left the finite numbers
+  /// The comparison points, for figures: their times, the simulated states and the
+  /// collocation's at the same times (a row per sample; knots shared by two intervals
+  /// appear twice).
+  Eigen::VectorXd sample_t;
+  Eigen::MatrixXd sample_x, sample_x_collocation;
 };
 
 /// Replays the inputs from the first node's state; throws std::invalid_argument for

@@ -9,16 +9,28 @@
 #include <Eigen/Core>
 
 #include "coopt/collocation_options.h"
+#include "coopt/drawing.h"
 #include "coopt/open_loop_verification.h"
 #include "coopt/residual_error.h"
 #include "coopt/trajectory.h"
+#include "coopt/trajectory_problem.h"
 
 namespace coopt {
+
+/// The robot's bodies at one instant (coopt/drawing.h).
+struct DrawingFrame {
+  double t = 0.0;
+  std::vector<Body> bodies;
+};
 
 struct SolutionRecord {
   std::string problem;
   std::string status;  ///< the solver's status name, e.g. "Solve_Succeeded"
   std::vector<std::string> state_names, input_names, param_names;
+  std::vector<std::string> state_units, input_units, param_units;
+  Box state_bounds, input_bounds, param_bounds;
+  std::string param_unit, headline_unit;  ///< for display: e.g. "g", "rad"
+  double param_display_scale = 1.0;
   Trajectory trajectory;         ///< SI; t from 0; a row per node (the knots and any interior nodes)
   Eigen::VectorXd param_spread;  ///< max - min of each alpha copy over the knots
   CollocationOptions options;
@@ -30,6 +42,7 @@ struct SolutionRecord {
   double max_defect = 0.0;       ///< largest |defect| at the returned point
   ResidualErrors residual;       ///< the per-interval error estimate (coopt/residual_error.h)
   VerificationReport verification;
+  std::vector<DrawingFrame> frames;  ///< the problem's drawing along the trajectory; empty if none
   std::string headline_state;
   double headline_error = 0.0;  ///< verification.max_state_error of headline_state
   double headline_tolerance = 0.0;

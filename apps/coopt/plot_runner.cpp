@@ -1,0 +1,49 @@
+#include "plot_runner.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace coopt {
+namespace fs = std::filesystem;
+
+std::string plotScript() {
+  if (const char* env = std::getenv("COOPT_PLOT_SCRIPT"); env && *env) return env;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = self.parent_path() / ".." / "share" / "coopt" / "coopt_plot.py";
+    if (fs::exists(installed, ec)) return installed.lexically_normal().string();
+  }
+  return COOPT_SOURCE_PLOT_SCRIPT;
+}
+
+int runPlot(const std::string& directory) {
+  const std::string python = COOPT_PYTHON, script = plotScript();
+  if (!fs::exists(script)) {
+    std::cerr << "coopt: the plotting module " << script << " is missing\n";
+    return 1;
+  }
+  std::vector<std::string> args = {python, script, directory};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+    std::cerr << "coopt: cannot run " << python << " (install python3-matplotlib)\n";
+    return 1;
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status)) return 1;
+  const int code = WEXITSTATUS(status);
+  return code == 0 || code == 2 ? code : 1;
+}
+
+}  // namespace coopt
