@@ -54,6 +54,12 @@ coopt::TrajectoryProblem makePendulum() {
   p.headline_tolerance = 1e-3;
   p.headline_unit = "rad";
   p.param_unit = "m";
+  // The rod from the bob (first: the traced point) to the pivot at the origin; theta from
+  // hanging straight down, counter-clockwise: bob = l (sin theta, -cos theta).
+  p.drawing = [](const Eigen::VectorXd& x, const Eigen::VectorXd& params) {
+    const Eigen::Vector2d bob = params(0) * Eigen::Vector2d(std::sin(x(0)), -std::cos(x(0)));
+    return std::vector<coopt::Body>{{"rod", {bob, Eigen::Vector2d::Zero()}, false}};
+  };
   p.initial_guess = [](int knots) {  // theta linear from 0 to pi, at rest, no torque, l mid-range
     return coopt::linearGuess(knots, 1.5, Eigen::Vector2d::Zero(), Eigen::Vector2d(kPi, 0.0), 1,
                               Eigen::VectorXd::Constant(1, 0.65));

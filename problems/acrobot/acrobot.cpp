@@ -1,7 +1,9 @@
 #include "acrobot/acrobot.h"
 
+#include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "acrobot/acrobot_plant.h"
 #include "coopt/autodiff_plant.h"
@@ -13,13 +15,27 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Link 2 from its tip (first: the traced point) to the elbow, then link 1 to the fixed
+// pivot at the origin. Angles from hanging straight down, counter-clockwise (Tedrake ch. 3):
+// elbow = l1 (sin q1, -cos q1), tip = elbow + l2 (sin(q1 + q2), -cos(q1 + q2)), the
+// positions whose heights give the potential energy of acrobot_plant.h.
+std::vector<Body> drawAcrobot(const Eigen::VectorXd& x, double l1, double l2) {
+  const Eigen::Vector2d elbow = l1 * Eigen::Vector2d(std::sin(x(0)), -std::cos(x(0)));
+  const Eigen::Vector2d tip = elbow + l2 * Eigen::Vector2d(std::sin(x(0) + x(1)), -std::cos(x(0) + x(1)));
+  return {Body{"link2", {tip, elbow}, false}, Body{"link1", {elbow, Eigen::Vector2d::Zero()}, false}};
+}
+
 }  // namespace
 
 TrajectoryProblem makeProblem() {
   TrajectoryProblem p;
   p.name = "acrobot";
   p.description = "acrobot swing-up, minimum integral of tau^2 in 2 s, link-2 length as design (Spong 1994)";
-  p.plant = std::make_shared<AutoDiffPlant<AcrobotDynamics>>();
+  const AcrobotDynamics dynamics;
+  p.plant = std::make_shared<AutoDiffPlant<AcrobotDynamics>>(dynamics);
+  p.drawing = [l1 = dynamics.l1](const Eigen::VectorXd& x, const Eigen::VectorXd& params) {
+    return drawAcrobot(x, l1, params(0));
+  };
 
   // The links may turn freely. T = 2 s is short enough for an open-loop replay of the plan
   // to stay within 1e-3 rad; at 4 s (|tau| <= 10 N m) the swing-up pumps longer near the

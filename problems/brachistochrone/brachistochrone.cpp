@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "brachistochrone/brachistochrone_plant.h"
 #include "coopt/autodiff_plant.h"
@@ -11,6 +12,19 @@ namespace brachistochrone {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kBeadSide = 0.03;  // for the drawing only [m]
+
+// The bead as a small square centred at (x, -eta h) (y is down in the plant, up here). Its
+// points start at the centre (the traced point) and run out to the right side before
+// going round the corners and back, which adds no area. Then the end line x = D, from the
+// start's height down to the deepest the state bounds allow (eta_max h).
+std::vector<Body> drawBrachistochrone(const Eigen::VectorXd& x, double h, double eta_max) {
+  const Eigen::Vector2d c(x(0), -x(1) * h);
+  const double s = kBeadSide / 2;
+  auto at = [&](double dx, double dy) -> Eigen::Vector2d { return c + Eigen::Vector2d(dx, dy); };
+  return {Body{"bead", {c, at(s, 0), at(s, s), at(-s, s), at(-s, -s), at(s, -s), at(s, 0), c}, true},
+          Body{"target", {{kDistance, 0.0}, {kDistance, -eta_max * h}}, false}};
+}
 
 // Guess: the straight chute to (D, h) with h mid-range, states linear between the ends
 // and the end speed from energy, v = sqrt(2 g h). Its duration is the straight chute's,
@@ -66,6 +80,9 @@ TrajectoryProblem makeProblem() {
   p.headline_unit = "m";
   p.param_unit = "m";
   p.param_display_scale = 1.0;
+  p.drawing = [eta_max = p.state_bounds.upper(1)](const Eigen::VectorXd& x, const Eigen::VectorXd& params) {
+    return drawBrachistochrone(x, params(0), eta_max);
+  };
   p.initial_guess = &initialGuess;
   p.exact_objective = std::sqrt(kPi * kDistance / kGravity);  // see brachistochrone.h
   p.exact_objective_source = "cycloid to its lowest point: t* = sqrt(pi D / g)";

@@ -1,7 +1,9 @@
 #include "cart_pole/cart_pole.h"
 
+#include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "cart_pole/cart_pole_plant.h"
 #include "coopt/autodiff_plant.h"
@@ -14,7 +16,20 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDuration = 2.0;  // T [s]
 constexpr double kDistance = 1.0;  // d [m]
+constexpr double kCartWidth = 0.2, kCartHeight = 0.1;  // for the drawing only [m]
 
+// The pole from its tip (first: the traced point) to the pivot on the cart, the cart as a
+// rectangle centred on the pivot, and the track over the cart's bounds. With q2 = 0
+// hanging, the tip is at (q1 + l sin q2, -l cos q2), the position whose kinetic and
+// potential energy are the Lagrangian's of cart_pole_plant.h.
+std::vector<Body> drawCartPole(const Eigen::VectorXd& x, double l, double track_lo, double track_hi) {
+  const Eigen::Vector2d pivot(x(0), 0.0), tip = pivot + l * Eigen::Vector2d(std::sin(x(1)), -std::cos(x(1)));
+  const double w = kCartWidth / 2, h = kCartHeight / 2;
+  auto at = [&](double dx, double dy) -> Eigen::Vector2d { return pivot + Eigen::Vector2d(dx, dy); };
+  return {Body{"pole", {tip, pivot}, false},
+          Body{"cart", {at(-w, -h), at(w, -h), at(w, h), at(-w, h), at(-w, -h)}, true},
+          Body{"track", {{track_lo - w, -h}, {track_hi + w, -h}}, false}};
+}
 
 }  // namespace
 
@@ -52,6 +67,10 @@ TrajectoryProblem makeProblem() {
   p.param_unit = "m";
   // Positions linear between the boundary values, rates and force zero, the pole length
   // mid-range (Kelly's 0.5 m). Nothing here knows the answer.
+  p.drawing = [lo = p.state_bounds.lower(0), hi = p.state_bounds.upper(0)](const Eigen::VectorXd& x,
+                                                                        const Eigen::VectorXd& params) {
+    return drawCartPole(x, params(0), lo, hi);
+  };
   p.initial_guess = [lengths = p.param_bounds](int knots) {
     return linearGuess(knots, kDuration, Eigen::Vector4d::Zero(), Eigen::Vector4d(kDistance, kPi, 0.0, 0.0), 1,
                        0.5 * (lengths.lower + lengths.upper));

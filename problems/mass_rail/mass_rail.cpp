@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <memory>
+#include <vector>
 
 #include "coopt/autodiff_plant.h"
 #include "mass_rail/mass_rail_plant.h"
@@ -10,6 +11,21 @@
 namespace coopt {
 namespace mass_rail {
 namespace {
+
+constexpr double kCartWidth = 0.2, kCartHeight = 0.1;  // for the drawing only [m]
+
+// The cart as a rectangle centred at (q, 0). Its points start at the centre (the traced
+// point) and run out to the front face before going round the corners and back, which
+// adds no area. Then the rail under it over the position bounds, and a mark at the goal
+// q = d as tall as the cart.
+std::vector<Body> drawMassRail(const Eigen::VectorXd& x, double rail_lo, double rail_hi) {
+  const Eigen::Vector2d c(x(0), 0.0);
+  const double w = kCartWidth / 2, h = kCartHeight / 2;
+  auto at = [&](double dx, double dy) -> Eigen::Vector2d { return c + Eigen::Vector2d(dx, dy); };
+  return {Body{"cart", {c, at(w, 0), at(w, h), at(-w, h), at(-w, -h), at(w, -h), at(w, 0), c}, true},
+          Body{"rail", {{rail_lo - w, -h}, {rail_hi + w, -h}}, false},
+          Body{"target", {{kDistance, -h}, {kDistance, h}}, false}};
+}
 
 // Guess: q linear from 0 to d over a round 2 s, at rest, no force, mass mid-range. It
 // knows nothing of the bang-bang answer.
@@ -56,6 +72,10 @@ TrajectoryProblem makeProblem() {
   p.headline_unit = "m";
   p.param_unit = "kg";
   p.param_display_scale = 1.0;
+  p.drawing = [lo = p.state_bounds.lower(0), hi = p.state_bounds.upper(0)](const Eigen::VectorXd& x,
+                                                                        const Eigen::VectorXd&) {
+    return drawMassRail(x, lo, hi);
+  };
   p.initial_guess = &initialGuess;
   p.exact_objective = 2.0 * std::sqrt(kDistance * kMassLo / kMaxForce);  // see mass_rail.h
   p.exact_objective_source = "bang-bang, lightest cart: t* = 2 sqrt(d m_lo / F_max)";
