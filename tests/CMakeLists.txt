@@ -36,3 +36,13 @@ add_test(NAME cli.plugins COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
          -DWRONG_VERSION=$<TARGET_FILE:coopt_wrong_version_plugin>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plugins -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/plugin_test.cmake)
 set_tests_properties(cli.plugins PROPERTIES TIMEOUT 900)
+
+# Figures, animation and report for every problem, and the report in headless Chromium.
+find_program(COOPT_CHROMIUM NAMES chromium chromium-browser)
+if(NOT COOPT_CHROMIUM)
+  set(COOPT_CHROMIUM chromium)  # the test then fails and says so; .ci/install-deps installs it
+endif()
+add_test(NAME cli.plot COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt> -DCHROMIUM=${COOPT_CHROMIUM}
+         -DPLUGIN=$<TARGET_FILE:coopt_example_pendulum>
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/plot_test.cmake)
+set_tests_properties(cli.plot PROPERTIES TIMEOUT 900)
