@@ -13,8 +13,8 @@
 
 #include "acrobot/acrobot_plant.h"
 #include "cart_pole/cart_pole_plant.h"
-#include "coopt/plugin.h"
 #include "coopt/problem_registry.h"
+#include "problems/every_problem.h"
 #include "problems/bat_perch/bat_kinematics.h"
 
 namespace coopt {
@@ -23,15 +23,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTol = 1e-12;
 
-// Built-in problems plus the example plugin (examples/pendulum_plugin, built by tests/).
-const ProblemRegistry& everyProblem() {
-  static const ProblemRegistry registry = [] {
-    ProblemRegistry r = builtinProblems();
-    loadPlugin(COOPT_EXAMPLE_PLUGIN, r);
-    return r;
-  }();
-  return registry;
-}
+using testing::everyProblem;
 
 TrajectoryProblem problem(const std::string& name) { return everyProblem().find(name)->make(); }
 

@@ -7,23 +7,15 @@
 #include <gtest/gtest.h>
 
 #include "coopt/design_collocation.h"
-#include "coopt/plugin.h"
 #include "coopt/problem_registry.h"
+#include "problems/every_problem.h"
 #include "core/nlp_checks.h"
 #include "solve_pipeline.h"
 
 namespace coopt {
 namespace {
 
-// Built-in problems plus the example plugin (examples/pendulum_plugin, built by tests/).
-const ProblemRegistry& everyProblem() {
-  static const ProblemRegistry registry = [] {
-    ProblemRegistry r = builtinProblems();
-    loadPlugin(COOPT_EXAMPLE_PLUGIN, r);
-    return r;
-  }();
-  return registry;
-}
+using testing::everyProblem;
 
 std::vector<std::string> problemNames() {
   std::vector<std::string> names;
