@@ -56,6 +56,12 @@ foreach(entry IN LISTS listed)
   expect_in("${report}" "data:image/png;base64,")
 endforeach()
 
+# coopt plot on a saved result remakes the same set of files from solution.json alone.
+file(REMOVE ${WORK}/bat_perch/filmstrip.png ${WORK}/bat_perch/report.html)
+run(0 ${COOPT} plot ${WORK}/bat_perch)
+expect_image(${WORK}/bat_perch/filmstrip.png 600 200)
+expect_in("${out}" "report.html")
+
 # The bat's report, rendered by a browser from the file.
 run(0 ${CHROMIUM} --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,1600
     --screenshot=${WORK}/report_screenshot.png file://${WORK}/bat_perch/report.html)
