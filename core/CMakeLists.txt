@@ -15,6 +15,7 @@ add_library(coopt_core SHARED
   src/problem_registry.cpp
   src/residual_error.cpp
   src/solution_files.cpp
+  src/solution_reader.cpp
   src/trajectory.cpp
   src/trajectory_problem.cpp)
 add_library(coopt::core ALIAS coopt_core)

@@ -3,7 +3,7 @@
 //   coopt describe NAME [--plugin LIB]...
 //   coopt solve NAME [--plugin LIB]... [--knots K] [--formulation shared|augmented] [--time-steps equal|free]
 //                    [--transcription NAME] [--quadrature trapezoid|collocation] [--out DIR] [--plot]
-//                    [--ipopt NAME=VALUE]...
+//                    [--init DIR/solution.json] [--ipopt NAME=VALUE]...
 //   coopt plot DIR
 // Exit status: 0 solved and verified (or plotted), 1 the solver failed, 2 bad input,
 // 3 solved but the re-simulation disagrees with the collocation, 4 solved and written but
@@ -17,6 +17,7 @@
 
 #include "coopt/plugin.h"
 #include "coopt/problem_registry.h"
+#include "coopt/solution_reader.h"
 #include "plot_runner.h"
 #include "problem_description.h"
 #include "solve_summary.h"
@@ -74,6 +75,7 @@ struct SolveArgs {
   coopt::IpoptOptions ipopt;
   std::vector<std::string> raw;
   bool plot = false;
+  std::string init;  // a solution.json to start from
 };
 
 int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
@@ -94,7 +96,10 @@ int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
     if (!a.quadrature.empty()) c.quadrature = coopt::parseQuadrature(a.quadrature);
     coopt::IpoptOptions ipopt = a.ipopt;
     for (const std::string& r : a.raw) ipopt.raw.push_back(coopt::parseRawOption(r));
-    outcome = coopt::solveProblem(problem, c, ipopt);
+    coopt::Trajectory warm_start;
+    if (!a.init.empty()) warm_start = coopt::readSolutionTrajectory(a.init, problem);
+    outcome = coopt::solveProblem(problem, c, ipopt, coopt::VerificationOptions{},
+                                  a.init.empty() ? nullptr : &warm_start);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -154,6 +159,8 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--quadrature", a.quadrature, "running-cost quadrature (default: the problem's)")
       ->check(CLI::IsMember({"trapezoid", "collocation"}));
   solve_cmd->add_option("--out", a.out, "output directory")->capture_default_str();
+  solve_cmd->add_option("--init", a.init,
+                        "start from a saved DIR/solution.json of this problem (any mesh or transcription)");
   solve_cmd->add_flag("--plot", a.plot, "also write the figures, the animation and report.html (as coopt plot DIR)");
   CLI::App* plot_cmd = app.add_subcommand("plot", "figures, animation and report.html from DIR/solution.json");
   std::string plot_dir;
