@@ -31,7 +31,7 @@ UNBOUNDED = 1e19  # a bound of at least this size, or null, means "no bound"
 REQUIRED = {"": ["problem", "status", "final_time", "objective", "state_names", "input_names", "param_names",
                  "params", "param_spread", "t", "x", "u", "max_defect"],
             "collocation": ["knots", "nodes", "transcription", "formulation", "time_steps", "quadrature"],
-            "solver": ["iterations", "wall_time"] + [f"{k}_evaluations" for k in
+            "solver": ["iterations"] + [f"{k}_evaluations" for k in
                                                      ("objective", "gradient", "constraint", "jacobian")],
             "residual_error": ["per_interval", "max", "sum"],
             "verification": ["headline_state", "headline_error", "tolerance", "passed", "max_state_error",
@@ -414,7 +414,8 @@ def report(s, out):
     j = int(np.nanargmax(s.final_err)) if np.isfinite(s.final_err).any() else None
     rows += [("collocation", e(f"{c['transcription']}, {c['knots']} knots, {c['nodes']} nodes; {c['formulation']} "
                                f"formulation, {c['time_steps']} steps, {c['quadrature']} quadrature")),
-             ("solver", f"{e(str(sv['iterations']))} iterations, {num(sv['wall_time'])} s wall time"),
+             ("solver", f"{e(str(sv['iterations']))} iterations, "
+                        f"{num(s.raw.get('timing', {}).get('wall_time', float('nan')))} s wall time"),
              ("evaluations", e(", ".join(f"{k} {sv[k + '_evaluations']}" for k in
                                          ("objective", "gradient", "constraint", "jacobian")))),
              ("largest defect", num(s.max_defect)), ("residual error", f"max {num(s.res_max)}, sum {num(s.res_sum)}"),

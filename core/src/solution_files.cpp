@@ -63,11 +63,13 @@ json toJson(const SolutionRecord& s) {
                       {"time_steps", toString(s.options.time_steps)},
                       {"quadrature", toString(s.options.quadrature)}};
   j["solver"] = {{"iterations", s.iterations},
-                 {"wall_time", s.wall_time},
                  {"objective_evaluations", s.objective_evaluations},
                  {"gradient_evaluations", s.gradient_evaluations},
                  {"constraint_evaluations", s.constraint_evaluations},
                  {"jacobian_evaluations", s.jacobian_evaluations}};
+  // The one field that differs between two runs of the same command; everything else is
+  // reproducible to the bit (tests/apps/cli_test.cmake checks it).
+  j["timing"] = {{"wall_time", s.wall_time}};
   j["max_defect"] = s.max_defect;
   j["residual_error"] = {{"per_interval", s.residual.per_interval},
                          {"max", s.residual.max},

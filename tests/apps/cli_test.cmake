@@ -70,6 +70,23 @@ expect_in("${err}" "lgl9")
 # The trapezoid's error at the default 21 knots is caught by the re-simulation.
 run(3 ${COOPT} solve brachistochrone --transcription trapezoid --out ${WORK}/trapezoid)
 
+# Determinism: the same command again writes the same bytes, but for the wall time, kept
+# apart in "timing".
+run(0 ${COOPT} solve bat_perch --out ${WORK}/again)
+file(READ ${WORK}/again/solution.json again)
+string(REGEX REPLACE "\"wall_time\": [-+.e0-9]+" "" first_untimed "${first}")
+string(REGEX REPLACE "\"wall_time\": [-+.e0-9]+" "" again_untimed "${again}")
+string(LENGTH "${first_untimed}" n_untimed)
+string(LENGTH "${first}" n_first)
+if(NOT first_untimed STREQUAL again_untimed OR n_untimed EQUAL n_first)
+  message(FATAL_ERROR "two runs of the same command wrote different solution.json (or no wall_time)")
+endif()
+file(READ ${WORK}/good/trajectory.csv csv_first)
+file(READ ${WORK}/again/trajectory.csv csv_again)
+if(NOT csv_first STREQUAL csv_again)
+  message(FATAL_ERROR "two runs of the same command wrote different trajectory.csv")
+endif()
+
 # A failed solve (iteration limit) exits 1 and leaves the earlier result untouched.
 run(1 ${COOPT} solve bat_perch --max-iter 5 --out ${WORK}/good)
 expect_in("${err}" "left unchanged")
