@@ -6,6 +6,7 @@ add_library(coopt_core SHARED
   src/augmented_problem.cpp
   src/collocated_trajectory.cpp
   src/collocation_options.cpp
+  src/constraint_violations.cpp
   src/design_collocation.cpp
   src/hermite_simpson.cpp
   src/interval_defect.cpp

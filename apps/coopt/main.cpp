@@ -78,6 +78,20 @@ struct SolveArgs {
   std::string init;  // a solution.json to start from
 };
 
+// After a failed solve: what is violated, and the last point as DIR/failed.json.
+void reportFailure(const coopt::SolutionRecord& r, const std::string& dir) {
+  if (!r.first_non_finite.empty()) std::cerr << "  first non-finite value: " << r.first_non_finite << "\n";
+  if (!r.violations.empty()) std::cerr << "  largest violations at the solver's last point:\n";
+  for (const coopt::Violation& v : r.violations) std::cerr << "    " << v.amount << "  " << v.what << "\n";
+  if (r.trajectory.numKnots() == 0) return;  // the solver stopped before its first iterate
+  try {
+    coopt::writeFailedSolution(r, dir);
+    std::cerr << "  the last point is in " << dir << "/failed.json\n";
+  } catch (const std::runtime_error& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+  }
+}
+
 int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
   const coopt::ProblemEntry* entry = registry.find(a.problem);
   if (!entry) {
@@ -111,13 +125,15 @@ int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
   }
   if (!coopt::isSuccess(outcome.solver.status)) {
     std::cerr << "coopt: the solver failed (" << outcome.record.status << "); " << a.out
-              << " left unchanged\n";
+              << "/solution.json left unchanged\n";
+    reportFailure(outcome.record, a.out);
     return kSolverFailed;
   }
   if (!outcome.record.verified) {
     std::cerr << "coopt: the re-simulated trajectory deviates from the collocation by more than "
                  "the problem's tolerance; "
-              << a.out << " left unchanged\n";
+              << a.out << "/solution.json left unchanged\n";
+    reportFailure(outcome.record, a.out);
     return kVerificationFailed;
   }
   try {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "coopt/collocated_trajectory.h"
+#include "coopt/constraint_violations.h"
 #include "coopt/design_collocation.h"
 #include "coopt/residual_error.h"
 
@@ -72,6 +73,10 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
 
   r.trajectory = nlp.trajectory(out.solver.z.data());
   r.param_spread = nlp.paramSpread(out.solver.z.data());
+  if (!isSuccess(out.solver.status)) {  // say what is infeasible, and where
+    r.violations = largestViolations(nlp, out.solver.z.data());
+    r.first_non_finite = nlp.firstNonFinite(out.solver.z.data());
+  }
   // Verify failed solves too: how far an unconverged point is from the physics is worth
   // reporting, though it is never written as a result.
   if (!r.trajectory.x.allFinite() || !r.trajectory.u.allFinite()) return out;

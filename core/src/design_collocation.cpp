@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -313,6 +314,76 @@ Eigen::VectorXd DesignCollocation::paramSpread(const double* z) const {
     spread(j) = hi - lo;
   }
   return spread;
+}
+
+namespace {
+
+std::string seconds(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g s", t);
+  return buf;
+}
+
+// "q_y = -3.14159" for a unit row, else "row r of A x = b".
+std::string conditionLabel(const LinearKnotConstraint& bc, int r, const std::vector<std::string>& names) {
+  int hits = 0, at = 0;
+  for (int c = 0; c < bc.A.cols(); ++c)
+    if (bc.A(r, c) != 0.0) ++hits, at = c;
+  char buf[64];
+  if (hits == 1 && bc.A(r, at) == 1.0) {
+    std::snprintf(buf, sizeof buf, " = %.6g", bc.b(r));
+    return names[at] + buf;
+  }
+  return "row " + std::to_string(r) + " of A x = b";
+}
+
+}  // namespace
+
+std::string DesignCollocation::constraintLabel(int row, const double* z) const {
+  const std::vector<std::string> states = plant_->stateNames();
+  if (row < defect_rows_) {
+    const int rows = defect_->rows(), i = row / rows, block = (row % rows) / nx_, state = row % nx_;
+    double t0 = 0.0;
+    for (int k = 0; k < i; ++k) t0 += step(z, k);
+    std::string label = "defect of " + states[state] + ", interval " + std::to_string(i) + " (t = " +
+                        seconds(t0) + " to " + seconds(t0 + step(z, i)) + ")";
+    if (rows > nx_) label += ", node " + std::to_string(block + 1) + " of " + std::to_string(s_ - 1);
+    return label;
+  }
+  row -= defect_rows_;
+  if (row < initial_rows_) return "initial condition " + conditionLabel(problem_.initial, row, states);
+  row -= initial_rows_;
+  if (row < final_rows_) return "final condition " + conditionLabel(problem_.final, row, states);
+  return "duration t_f within [" + seconds(problem_.min_duration) + ", " + seconds(problem_.max_duration) + "]";
+}
+
+std::string DesignCollocation::variableLabel(int index, const double* z) const {
+  if (index >= stepOffset()) return num_steps_ > 1 ? "step " + std::to_string(index - stepOffset()) : "step h";
+  if (index >= paramOffset()) return plant_->paramNames()[index - paramOffset()];
+  const int n = index / stride(), c = index % stride();
+  double t = 0.0;
+  for (int i = 0; i < n / (s_ - 1); ++i) t += step(z, i);
+  if (n % (s_ - 1)) t += defect_->nodes()(n % (s_ - 1)) * step(z, n / (s_ - 1));
+  const std::string name = c < nx_ ? plant_->stateNames()[c] : plant_->inputNames()[c - nx_];
+  return name + " at node " + std::to_string(n) + " (t = " + seconds(t) + ")";
+}
+
+std::string DesignCollocation::firstNonFinite(const double* z) const {
+  for (int i = paramOffset(); i < num_vars_; ++i)
+    if (!std::isfinite(z[i])) return variableLabel(i, z);
+  Eigen::VectorXd f(nx_);
+  const std::vector<std::string> states = plant_->stateNames();
+  for (int n = 0; n < nodes_; ++n) {
+    for (int c = 0; c < stride(); ++c)
+      if (!std::isfinite(z[nodeOffset(n) + c])) return variableLabel(nodeOffset(n) + c, z);
+    plant_->dynamics(z + nodeOffset(n), z + nodeOffset(n) + nx_, params(z), f.data());
+    for (int j = 0; j < nx_; ++j)
+      if (!std::isfinite(f(j))) {
+        const std::string at = variableLabel(nodeOffset(n), z);  // "<state> at node n (t = ...)"
+        return "f(" + states[j] + ")" + at.substr(at.find(" at node"));
+      }
+  }
+  return "";
 }
 
 }  // namespace coopt

@@ -87,6 +87,11 @@ json toJson(const SolutionRecord& s) {
                          {"x", rows(s.verification.sample_x)},
                          {"x_collocation", rows(s.verification.sample_x_collocation)}};
   if (!s.frames.empty()) j["drawing"] = {{"frames", frames(s.frames)}};
+  if (!s.violations.empty() || !s.first_non_finite.empty()) {
+    json v = json::array();
+    for (const Violation& x : s.violations) v.push_back({{"what", x.what}, {"amount", x.amount}});
+    j["failure"] = {{"largest_violations", v}, {"first_non_finite", s.first_non_finite}};
+  }
   j["verification"] = {{"headline_state", s.headline_state},
                        {"headline_error", s.headline_error},
                        {"tolerance", s.headline_tolerance},
@@ -135,15 +140,28 @@ void writeAtomically(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
-void writeSolutionFiles(const SolutionRecord& record, const std::string& directory) {
+namespace {
+
+fs::path outputDirectory(const std::string& directory) {
   const fs::path dir(directory);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
     throw std::runtime_error("cannot create output directory " + dir.string() +
                              (ec ? ": " + ec.message() : ""));
+  return dir;
+}
+
+}  // namespace
+
+void writeSolutionFiles(const SolutionRecord& record, const std::string& directory) {
+  const fs::path dir = outputDirectory(directory);
   writeAtomically(dir / "solution.json", toJson(record).dump(1) + "\n");
   writeAtomically(dir / "trajectory.csv", toCsv(record));
+}
+
+void writeFailedSolution(const SolutionRecord& record, const std::string& directory) {
+  writeAtomically(outputDirectory(directory) / "failed.json", toJson(record).dump(1) + "\n");
 }
 
 }  // namespace coopt

@@ -203,6 +203,28 @@ TEST(DesignCollocation, ReportsNonFiniteDynamics) {
   std::vector<double> jac(nlp.jacobianRows().size());
   EXPECT_FALSE(nlp.constraints(z.data(), g.data()));
   EXPECT_FALSE(nlp.jacobianValues(z.data(), jac.data()));
+  // Where: the guess has q = 0 at every knot, so the first is f(q) at node 0.
+  EXPECT_EQ(nlp.firstNonFinite(z.data()), "f(q) at node 0 (t = 0 s)");
+  Eigen::VectorXd z2 = z;
+  for (int k = 0; k < 21; ++k) z2(2 * k) = 0.5;  // q away from 0 ...
+  z2(2 * 7 + 1) = std::nan("");                   // ... but u at knot 7 is NaN
+  EXPECT_EQ(nlp.firstNonFinite(z2.data()).substr(0, 13), "u at node 7 (");
+}
+
+// A failed solve names what is violated in the problem's terms.
+TEST(DesignCollocation, NamesItsRowsAndVariables) {
+  CollocationOptions options;
+  options.knots = 5;
+  options.transcription = Transcription::kLobatto3;
+  DesignCollocation nlp(bat_perch::makeProblem(), options);
+  const Eigen::VectorXd z = nlp.initialPoint();
+  EXPECT_EQ(nlp.constraintLabel(0, z.data()).substr(0, 27), "defect of q_y, interval 0 (");
+  EXPECT_NE(nlp.constraintLabel(12 + 5, z.data()).find("node 2 of 2"), std::string::npos);
+  EXPECT_EQ(nlp.constraintLabel(4 * 24, z.data()), "initial condition q_y = -1.0472");
+  EXPECT_EQ(nlp.constraintLabel(4 * 24 + 2, z.data()), "final condition q_y = -3.14159");
+  EXPECT_EQ(nlp.variableLabel(12, z.data()).substr(0, 18), "u_fl at node 0 (t ");
+  EXPECT_EQ(nlp.variableLabel(9 * 15, z.data()), "alpha_fl");
+  EXPECT_EQ(nlp.variableLabel(nlp.numVariables() - 1, z.data()), "step h");
 }
 
 }  // namespace

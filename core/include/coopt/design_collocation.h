@@ -24,6 +24,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "coopt/collocation_options.h"
@@ -77,6 +78,15 @@ class DesignCollocation final : public Nlp {
   Trajectory trajectory(const double* z) const;
   /// Largest absolute defect (the dynamics rows of constraints()) at z.
   double maxDefect(const double* z);
+
+  /// What constraint row `row` is, in the problem's terms: "defect of qd_fl, interval 12
+  /// (t = 0.039 to 0.043 s), node 1 of 2", "final condition q_y = -3.14159", "duration".
+  std::string constraintLabel(int row, const double* z) const;
+  /// What variable `index` is: "u_fl at node 40 (t = 0.133 s)", "alpha_m", "step 3".
+  std::string variableLabel(int index, const double* z) const;
+  /// The first non-finite quantity at z in time order: a non-finite entry of z itself or
+  /// of a node's dynamics, e.g. "f(qd_y) at node 3 (t = 0.012 s)"; empty if all are finite.
+  std::string firstNonFinite(const double* z) const;
   /// Largest spread (max - min over knots) of each alpha copy; zeros when shared.
   Eigen::VectorXd paramSpread(const double* z) const;
 

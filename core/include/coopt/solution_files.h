@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "coopt/collocation_options.h"
+#include "coopt/constraint_violations.h"
 #include "coopt/drawing.h"
 #include "coopt/open_loop_verification.h"
 #include "coopt/residual_error.h"
@@ -43,6 +44,8 @@ struct SolutionRecord {
   ResidualErrors residual;       ///< the per-interval error estimate (coopt/residual_error.h)
   VerificationReport verification;
   std::vector<DrawingFrame> frames;  ///< the problem's drawing along the trajectory; empty if none
+  std::vector<Violation> violations;  ///< after a failed solve: the largest, named
+  std::string first_non_finite;       ///< after a failed solve: where values first stop being finite
   std::string headline_state;
   double headline_error = 0.0;  ///< verification.max_state_error of headline_state
   double headline_tolerance = 0.0;
@@ -51,5 +54,9 @@ struct SolutionRecord {
 
 /// Creates DIR if needed; throws std::runtime_error naming the path that failed.
 void writeSolutionFiles(const SolutionRecord& record, const std::string& directory);
+
+/// A failed solve's last point as DIR/failed.json (the same fields, with "failure"), so
+/// that DIR/solution.json, if any, stays the last good result. Throws like writeSolutionFiles.
+void writeFailedSolution(const SolutionRecord& record, const std::string& directory);
 
 }  // namespace coopt
