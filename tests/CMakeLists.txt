@@ -24,6 +24,11 @@ gtest_discover_tests(coopt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 add_test(NAME cli.runs COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.cmake)
 
+# Bad input and failures: exit status, message, and no good result lost.
+add_test(NAME cli.failures COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/failures -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/failure_test.cmake)
+set_tests_properties(cli.failures PROPERTIES TIMEOUT 900)
+
 # Out-of-tree plugins: the example is built against an installed copy of this build;
 # a library claiming another coopt version is refused.
 add_library(coopt_wrong_version_plugin MODULE apps/wrong_version_plugin.cpp)

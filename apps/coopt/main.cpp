@@ -3,7 +3,8 @@
 //   coopt describe NAME [--plugin LIB]...
 //   coopt solve NAME [--plugin LIB]... [--knots K] [--formulation shared|augmented] [--time-steps equal|free]
 //                    [--transcription NAME] [--quadrature trapezoid|collocation] [--out DIR] [--plot]
-//                    [--init DIR/solution.json] [--ipopt NAME=VALUE]...
+//                    [--init DIR/solution.json] [--config FILE.json] [--set KEY=VALUE]...
+//                    [--ipopt NAME=VALUE]...
 //   coopt plot DIR
 // Exit status: 0 solved and verified (or plotted), 1 the solver failed, 2 bad input,
 // 3 solved but the re-simulation disagrees with the collocation, 4 solved and written but
@@ -19,6 +20,7 @@
 #include "coopt/problem_registry.h"
 #include "coopt/solution_reader.h"
 #include "plot_runner.h"
+#include "problem_settings.h"
 #include "problem_description.h"
 #include "solve_summary.h"
 
@@ -76,6 +78,8 @@ struct SolveArgs {
   std::vector<std::string> raw;
   bool plot = false;
   std::string init;  // a solution.json to start from
+  std::string config;  // a JSON file of settings
+  std::vector<std::string> set;  // KEY=VALUE settings, after the config file's
 };
 
 // After a failed solve: what is violated, and the last point as DIR/failed.json.
@@ -103,12 +107,16 @@ int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
   try {
     problem = entry->make();
     coopt::CollocationOptions c = problem.defaults;
+    coopt::IpoptOptions ipopt = a.ipopt;
+    std::vector<coopt::Setting> settings;
+    if (!a.config.empty()) settings = coopt::readConfigFile(a.config);
+    for (const std::string& s : a.set) settings.push_back(coopt::parseSetting(s));
+    coopt::applySettings(settings, problem, c, ipopt);
     if (a.knots > 0) c.knots = a.knots;
     if (!a.transcription.empty()) c.transcription = coopt::parseTranscription(a.transcription);
     if (!a.formulation.empty()) c.formulation = coopt::parseFormulation(a.formulation);
     if (!a.time_steps.empty()) c.time_steps = coopt::parseTimeSteps(a.time_steps);
     if (!a.quadrature.empty()) c.quadrature = coopt::parseQuadrature(a.quadrature);
-    coopt::IpoptOptions ipopt = a.ipopt;
     for (const std::string& r : a.raw) ipopt.raw.push_back(coopt::parseRawOption(r));
     coopt::Trajectory warm_start;
     if (!a.init.empty()) warm_start = coopt::readSolutionTrajectory(a.init, problem);
@@ -175,6 +183,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--quadrature", a.quadrature, "running-cost quadrature (default: the problem's)")
       ->check(CLI::IsMember({"trapezoid", "collocation"}));
   solve_cmd->add_option("--out", a.out, "output directory")->capture_default_str();
+  solve_cmd->add_option("--set", a.set, "change the problem: KEY=VALUE (repeatable; coopt describe NAME lists the keys)")
+      ->allow_extra_args(false);
+  solve_cmd->add_option("--config", a.config, "a JSON file of settings, applied before --set");
   solve_cmd->add_option("--init", a.init,
                         "start from a saved DIR/solution.json of this problem (any mesh or transcription)");
   solve_cmd->add_flag("--plot", a.plot, "also write the figures, the animation and report.html (as coopt plot DIR)");

@@ -1,5 +1,7 @@
 #include "problem_description.h"
 
+#include "problem_settings.h"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -63,6 +65,9 @@ void describeProblem(std::ostream& out, const TrajectoryProblem& p) {
       << toString(p.defaults.quadrature) << " quadrature\n";
   out << "verification: " << states[p.headline_state] << " within " << number(p.headline_tolerance)
       << " " << p.headline_unit << " of the re-simulation\n";
+  out << "settings (--set KEY=VALUE):";
+  for (const std::string& key : settingKeys(p)) out << " " << key;
+  out << "\n";
 }
 
 }  // namespace coopt

@@ -34,13 +34,17 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   if (warm_start) nlp.setInitialGuess(*warm_start);
   const IpoptSolver solver(ipopt);
 
-  // A guess the model cannot evaluate is the user's error, not the solver's.
-  const Eigen::VectorXd z0 = nlp.initialPoint();
+  // A guess the model cannot evaluate is the user's error, not the solver's. Ipopt starts
+  // from the guess moved into the bounds, so that is the point checked (a design
+  // parameter fixed at a value the dynamics divide by shows up here).
+  Eigen::VectorXd z0 = nlp.initialPoint(), lo(nlp.numVariables()), hi(nlp.numVariables());
+  nlp.variableBounds(lo, hi);
+  z0 = z0.cwiseMax(lo).cwiseMin(hi);
   Eigen::VectorXd g0(nlp.numConstraints());
   if (!z0.allFinite() || !nlp.constraints(z0.data(), g0.data()))
-    throw std::invalid_argument("problem '" + problem.name +
-                                "': the dynamics are not finite at the " +
-                                (warm_start ? "warm start" : "initial guess"));
+    throw std::invalid_argument("problem '" + problem.name + "': the dynamics are not finite at the " +
+                                (warm_start ? "warm start" : "initial guess") + ", first at " +
+                                nlp.firstNonFinite(z0.data()));
 
   SolveOutcome out;
   out.solver = solver.solve(nlp);

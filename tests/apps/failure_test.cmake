@@ -1,0 +1,93 @@
+# Bad input and failures through the command line (cmake -P), one block per row of the
+# README's table "What coopt says when something is wrong": the exit status, the message,
+# and that an earlier good result is never lost.
+include(${CMAKE_CURRENT_LIST_DIR}/cli_helpers.cmake)
+file(REMOVE_RECURSE ${WORK})
+
+# A good result first; every failing run below writes into the same directory.
+run(0 ${COOPT} solve mass_rail --out ${WORK}/out)
+file(READ ${WORK}/out/solution.json good)
+function(expect_good_result_kept)
+  file(READ ${WORK}/out/solution.json now)
+  if(NOT now STREQUAL good)
+    message(FATAL_ERROR "a failed run changed ${WORK}/out/solution.json")
+  endif()
+endfunction()
+
+# --set: unknown key, with the closest keys suggested.
+run(2 ${COOPT} solve bat_perch --set bounds.alpha_mm=0.01:0.05 --out ${WORK}/out)
+expect_in("${err}" "unknown key (closest: bounds.alpha_m")
+# --set: malformed values.
+run(2 ${COOPT} solve bat_perch --set knots=abc --out ${WORK}/out)
+expect_in("${err}" "'abc' is not a knot count")
+run(2 ${COOPT} solve bat_perch --set bounds.alpha_m=0.01..0.05 --out ${WORK}/out)
+expect_in("${err}" "is not a range LO:HI")
+run(2 ${COOPT} solve bat_perch --set transcription=simpson --out ${WORK}/out)
+expect_in("${err}" "unknown transcription 'simpson'")
+run(2 ${COOPT} solve bat_perch --set knots --out ${WORK}/out)
+expect_in("${err}" "expected KEY=VALUE")
+# --set: a lower bound above its upper bound.
+run(2 ${COOPT} solve bat_perch --set bounds.alpha_m=0.05:0.01 --out ${WORK}/out)
+expect_in("${err}" "lower bound 0.05 is above upper bound 0.01")
+# --set: a boundary value outside its state's bounds.
+run(2 ${COOPT} solve bat_perch --set final.q_fl=3 --out ${WORK}/out)
+expect_in("${err}" "final.q_fl = 3 lies outside the bounds of q_fl")
+# --config: not JSON, with line and column; a value of the wrong kind.
+file(WRITE ${WORK}/bad.json "{\"knots\": 41,\n \"bounds\": {\"alpha_m\": [0.01, 0.05]] }\n")
+run(2 ${COOPT} solve bat_perch --config ${WORK}/bad.json --out ${WORK}/out)
+expect_in("${err}" "not JSON at line 2, column")
+file(WRITE ${WORK}/wrong.json "{\"knots\": true}")
+run(2 ${COOPT} solve bat_perch --config ${WORK}/wrong.json --out ${WORK}/out)
+expect_in("${err}" "knots must be a number, a string, [LO, HI] or an object")
+# --config and --set that are good: a settings file changes the problem without recompiling.
+file(WRITE ${WORK}/good.json "{\"knots\": 11, \"bounds\": {\"mass\": [0.8, 2.0]}, \"ipopt\": {\"max_iter\": 200}}")
+run(0 ${COOPT} solve mass_rail --config ${WORK}/good.json --set final.q=0.5 --out ${WORK}/set)
+expect_in("${out}" "11 knots")
+expect_in("${out}" "mass = 0.8000")
+# --init: another problem's solution, or a damaged one.
+run(2 ${COOPT} solve cart_pole --init ${WORK}/out/solution.json --out ${WORK}/out)
+expect_in("${err}" "is a solution of 'mass_rail', not of 'cart_pole'")
+file(WRITE ${WORK}/damaged.json "{\"problem\": \"mass_rail\", \"t\": [0,")
+run(2 ${COOPT} solve mass_rail --init ${WORK}/damaged.json --out ${WORK}/out)
+expect_in("${err}" "is not JSON")
+# --init that is good: a warm start on another mesh.
+run(0 ${COOPT} solve mass_rail --knots 41 --init ${WORK}/out/solution.json --out ${WORK}/warm)
+# Dynamics not finite where the solve would start (a mass fixed at 0: f = F / m).
+run(2 ${COOPT} solve mass_rail --set param.mass=0 --out ${WORK}/out)
+expect_in("${err}" "not finite at the initial guess, first at f(v) at node 0")
+expect_good_result_kept()
+
+# The solver fails: infeasible (torques too weak to turn the bat over in 0.3 s), and the
+# iteration limit. Exit 1, the largest violations named, the last point in failed.json.
+run(1 ${COOPT} solve bat_perch --set bounds.u_fl=-0.001:0.001 --set bounds.u_t=-0.001:0.001
+    --set bounds.u_m=-0.002:0.002 --set duration=0.01:0.3 --out ${WORK}/out)
+expect_in("${out}" "Infeasible_Problem_Detected")
+expect_in("${err}" "largest violations")
+expect_in("${err}" "final condition q_y = -3.14159")
+file(READ ${WORK}/out/failed.json failed)
+string(JSON failed_status GET "${failed}" status)
+string(JSON first_violation GET "${failed}" failure largest_violations 0 what)
+if(NOT failed_status STREQUAL "Infeasible_Problem_Detected" OR NOT first_violation MATCHES "condition q_y")
+  message(FATAL_ERROR "failed.json: ${failed_status}, ${first_violation}")
+endif()
+expect_good_result_kept()
+run(1 ${COOPT} solve mass_rail --ipopt max_iter=3 --out ${WORK}/out)
+expect_in("${out}" "Maximum_Iterations_Exceeded")
+expect_in("${err}" "defect of")
+expect_good_result_kept()
+
+# Solved, but the re-simulation disagrees (too coarse a mesh): exit 3, failed.json.
+run(3 ${COOPT} solve brachistochrone --transcription trapezoid --out ${WORK}/out)
+expect_in("${err}" "deviates from the collocation")
+expect_good_result_kept()
+
+# Solved and written, but no figures (the plotting module is missing): exit 4.
+set(ENV{COOPT_PLOT_SCRIPT} ${WORK}/no_such_module.py)
+run(4 ${COOPT} solve mass_rail --out ${WORK}/noplot --plot)
+expect_in("${err}" "could not be made")
+unset(ENV{COOPT_PLOT_SCRIPT})
+
+# An output directory that cannot be made.
+file(WRITE ${WORK}/a_file "x")
+run(2 ${COOPT} solve mass_rail --out ${WORK}/a_file)
+expect_in("${err}" "cannot create output directory")
