@@ -122,12 +122,14 @@ void checkConditions(const TrajectoryProblem& p) {
         }
 }
 
-void flatten(const json& j, const std::string& prefix, std::vector<Setting>& out, const std::string& path) {
+void flatten(const json& j, const std::string& prefix, std::vector<Setting>& out, const std::string& path,
+             int depth = 0) {
+  if (depth > 4) throw std::invalid_argument(path + ": " + prefix + " nests deeper than any key");
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
     const json& v = it.value();
     if (v.is_object()) {
-      flatten(v, key, out, path);
+      flatten(v, key, out, path, depth + 1);
     } else if (v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number()) {
       std::ostringstream s;
       s.precision(17);
@@ -161,7 +163,10 @@ std::vector<Setting> readConfigFile(const std::string& path) {
   if (!in) throw std::invalid_argument(path + ": cannot be read");
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  return parseConfig(buffer.str(), path);
+}
+
+std::vector<Setting> parseConfig(const std::string& text, const std::string& path) {
   json j;
   try {
     j = json::parse(text);
@@ -173,6 +178,8 @@ std::vector<Setting> readConfigFile(const std::string& path) {
     }
     throw std::invalid_argument(path + ": not JSON at line " + std::to_string(line) + ", column " +
                                 std::to_string(column));
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
+    throw std::invalid_argument(path + ": not usable JSON (" + e.what() + ")");
   }
   if (!j.is_object()) throw std::invalid_argument(path + ": must hold a JSON object of settings");
   std::vector<Setting> out;

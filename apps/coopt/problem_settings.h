@@ -35,6 +35,9 @@ Setting parseSetting(const std::string& text);
 /// The settings of a JSON config file, in file order.
 std::vector<Setting> readConfigFile(const std::string& path);
 
+/// The same from the file's text; `source` names it in messages.
+std::vector<Setting> parseConfig(const std::string& text, const std::string& source);
+
 /// Applies the settings to the problem, its collocation options and the Ipopt options,
 /// then checks the result as a whole.
 void applySettings(const std::vector<Setting>& settings, TrajectoryProblem& problem,

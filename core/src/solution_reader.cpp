@@ -61,12 +61,18 @@ Trajectory readSolutionTrajectory(const std::string& path, const TrajectoryProbl
   if (!in) refuse(path, "cannot be read");
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  return parseSolutionTrajectory(buffer.str(), path, problem);
+}
+
+Trajectory parseSolutionTrajectory(const std::string& text, const std::string& path,
+                                   const TrajectoryProblem& problem) {
   json j;
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     refuse(path, "is not JSON (" + position(text, e.byte > 0 ? e.byte - 1 : 0) + ")");
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
+    refuse(path, std::string("is not usable JSON (") + e.what() + ")");
   }
   const json& name = field(j, "problem", path);
   if (!name.is_string()) refuse(path, "\"problem\" is not a string");

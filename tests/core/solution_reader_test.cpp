@@ -77,6 +77,9 @@ TEST_F(SolutionReaderTest, RefusesDamagedFilesByName) {
   write(R"({"problem": "mass_rail", "state_names": ["q", "v"], "input_names": ["force"], "param_names": ["mass"],
             "t": [0, 2, 1], "x": [[0, 0], [1, 0], [1, 0]], "u": [[1], [-1], [0]], "params": [0.5]})");
   EXPECT_NE(refusal(p).find("t decreases at entry 2"), std::string::npos) << refusal(p);
+  // Regression (the settings fuzzer's find, same parser): a number beyond double's range.
+  write(R"({"problem": "mass_rail", "t": [0, 2e410]})");
+  EXPECT_NE(refusal(p).find("is not usable JSON"), std::string::npos) << refusal(p);
   fs::remove(path());
   EXPECT_NE(refusal(p).find("cannot be read"), std::string::npos) << refusal(p);
 }

@@ -21,4 +21,8 @@ namespace coopt {
 /// missing or malformed field, another problem, or non-finite or decreasing values.
 Trajectory readSolutionTrajectory(const std::string& path, const TrajectoryProblem& problem);
 
+/// The same from the file's text; `source` names it in messages.
+Trajectory parseSolutionTrajectory(const std::string& text, const std::string& source,
+                                   const TrajectoryProblem& problem);
+
 }  // namespace coopt
