@@ -188,6 +188,7 @@ std::vector<Setting> parseConfig(const std::string& text, const std::string& pat
 }
 
 std::vector<std::string> settingKeys(const TrajectoryProblem& p) {
+  if (!p.plant) return {};
   std::vector<std::string> keys = {"knots", "transcription", "formulation", "time_steps", "quadrature",
                                    "duration", "step"};
   const std::vector<std::string> states = p.plant->stateNames(), inputs = p.plant->inputNames(),
@@ -203,6 +204,7 @@ std::vector<std::string> settingKeys(const TrajectoryProblem& p) {
 
 void applySettings(const std::vector<Setting>& settings, TrajectoryProblem& p, CollocationOptions& c,
                    IpoptOptions& ipopt) {
+  validate(p);  // a malformed problem (a plugin's, without a plant) is refused before it is read
   const std::vector<std::string> states = p.plant->stateNames(), inputs = p.plant->inputNames(),
                                  params = p.plant->paramNames();
   for (const auto& [key, value] : settings) {
