@@ -11,6 +11,10 @@ AugmentedPlant::AugmentedPlant(std::shared_ptr<const Plant> base)
       np_(base_ ? base_->numParams() : 0) {
   if (!base_) throw std::invalid_argument("AugmentedPlant: no base plant");
   base_jacobian_.setZero(nx_, nx_ + nu_ + np_);
+  base_hessian_.setZero(nx_ + nu_ + np_, nx_ + nu_ + np_);
+  for (int i = 0; i < nx_; ++i) column_of_.push_back(i);
+  for (int i = 0; i < nu_; ++i) column_of_.push_back(nx_ + np_ + i);
+  for (int i = 0; i < np_; ++i) column_of_.push_back(nx_ + i);
 }
 
 std::vector<std::string> AugmentedPlant::stateNames() const {
@@ -34,6 +38,15 @@ void AugmentedPlant::dynamicsJacobian(const double* y, const double* u, const do
   jacobian.topLeftCorner(nx_, nx_) = base_jacobian_.leftCols(nx_);
   jacobian.block(0, nx_, nx_, np_) = base_jacobian_.rightCols(np_);
   jacobian.block(0, nx_ + np_, nx_, nu_) = base_jacobian_.middleCols(nx_, nu_);
+}
+
+void AugmentedPlant::dynamicsHessian(const double* y, const double* u, const double*,
+                                     const double* weights,
+                                     Eigen::Ref<Eigen::MatrixXd> hessian) const {
+  base_->dynamicsHessian(y, u, y + nx_, weights, base_hessian_);
+  const int n = nx_ + nu_ + np_;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) hessian(column_of_[i], column_of_[j]) = base_hessian_(i, j);
 }
 
 }  // namespace coopt

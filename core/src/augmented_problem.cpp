@@ -5,11 +5,12 @@
 namespace coopt {
 namespace {
 
-// Costs of x seen as costs of y = [x; alpha]: alpha's gradient entries are zero.
+// Costs of x seen as costs of y = [x; alpha]: alpha's gradient and Hessian entries are zero.
 class PaddedRunningCost final : public RunningCost {
  public:
   PaddedRunningCost(std::shared_ptr<const RunningCost> base, int extra)
-      : base_(std::move(base)), extra_(extra), grad_(base_->numStates() + base_->numInputs()) {}
+      : base_(std::move(base)), extra_(extra), grad_(base_->numStates() + base_->numInputs()),
+        hess_(grad_.size(), grad_.size()) {}
   int numStates() const override { return base_->numStates() + extra_; }
   int numInputs() const override { return base_->numInputs(); }
   double value(const double* y, const double* u) const override { return base_->value(y, u); }
@@ -21,11 +22,22 @@ class PaddedRunningCost final : public RunningCost {
     grad.tail(nu) = grad_.tail(nu);
     return l;
   }
+  // The base's [x | u] blocks go to the corners of [x alpha | u].
+  void hessian(const double* y, const double* u, Eigen::Ref<Eigen::MatrixXd> hess) const override {
+    const int nx = base_->numStates(), nu = base_->numInputs();
+    base_->hessian(y, u, hess_);
+    hess.setZero();
+    hess.topLeftCorner(nx, nx) = hess_.topLeftCorner(nx, nx);
+    hess.topRightCorner(nx, nu) = hess_.topRightCorner(nx, nu);
+    hess.bottomLeftCorner(nu, nx) = hess_.bottomLeftCorner(nu, nx);
+    hess.bottomRightCorner(nu, nu) = hess_.bottomRightCorner(nu, nu);
+  }
 
  private:
   std::shared_ptr<const RunningCost> base_;
   int extra_;
   mutable Eigen::VectorXd grad_;
+  mutable Eigen::MatrixXd hess_;
 };
 
 class PaddedFinalCost final : public FinalCost {
@@ -37,6 +49,11 @@ class PaddedFinalCost final : public FinalCost {
   double gradient(const double* y, Eigen::Ref<Eigen::VectorXd> grad) const override {
     grad.tail(extra_).setZero();
     return base_->gradient(y, grad.head(base_->numStates()));
+  }
+  void hessian(const double* y, Eigen::Ref<Eigen::MatrixXd> hess) const override {
+    const int nx = base_->numStates();
+    hess.setZero();
+    base_->hessian(y, hess.topLeftCorner(nx, nx));
   }
 
  private:

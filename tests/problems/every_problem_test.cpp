@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "coopt/augmented_problem.h"
 #include "coopt/design_collocation.h"
 #include "coopt/problem_registry.h"
 #include "problems/every_problem.h"
@@ -77,6 +78,89 @@ TEST_P(EveryProblem, PlantJacobianMatchesFiniteDifferences) {
             << "d f_" << r << " / d w_" << i << ", trial " << trial;
     }
   }
+}
+
+// The columns of an exact Hessian against central differences of an exact gradient:
+// H(., i) ~ (g(w + s e_i) - g(w - s e_i)) / 2s, steps and tolerance as for the Jacobian
+// above (g in place of f). H must also be symmetric.
+template <typename Gradient>
+void expectHessianMatchesGradientDifferences(const Eigen::MatrixXd& H, const Eigen::VectorXd& w,
+                                             const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                                             const Gradient& gradient, const std::string& what) {
+  ASSERT_EQ(H.rows(), w.size());
+  ASSERT_EQ(H.cols(), w.size());
+  EXPECT_LE((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12 * (1 + H.cwiseAbs().maxCoeff()))
+      << what << ": not symmetric";
+  const double g_max = gradient(w).cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    const double step = 1e-6 * std::max(std::min(hi(i) - lo(i), 2.0), 1e-9);
+    Eigen::VectorXd a = w, b = w;
+    a(i) += step;
+    b(i) -= step;
+    const Eigen::VectorXd fd = (gradient(a) - gradient(b)) / (2 * step);
+    for (Eigen::Index r = 0; r < w.size(); ++r)
+      EXPECT_NEAR(H(r, i), fd(r), 1e-6 * (1 + std::abs(H(r, i)) + g_max * 1e-3))
+          << what << ": d^2 / d w_" << r << " d w_" << i;
+  }
+}
+
+// The plant's weighted Hessian sum_r c_r d^2 f_r / dw^2 against differences of the weighted
+// Jacobian rows sum_r c_r d f_r / dw, and the costs' Hessians against differences of their
+// gradients, at random points within the bounds with random weights c (sometimes one 0).
+void expectSecondDerivativesMatch(const TrajectoryProblem& p, const std::string& what) {
+  const Plant& plant = *p.plant;
+  const int nx = plant.numStates(), nu = plant.numInputs(), np = plant.numParams(), n = nx + nu + np;
+  Eigen::VectorXd lo(n), hi(n);
+  lo << p.state_bounds.lower, p.input_bounds.lower, p.param_bounds.lower;
+  hi << p.state_bounds.upper, p.input_bounds.upper, p.param_bounds.upper;
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 6; ++trial) {
+    Eigen::VectorXd w(n), c(nx);
+    for (Eigen::Index i = 0; i < n; ++i) w(i) = within(lo(i), hi(i), rng);
+    for (Eigen::Index r = 0; r < nx; ++r) c(r) = within(-1.0, 1.0, rng);
+    if (trial % 2 == 1) c(0) = 0.0;
+    const auto weightedJacobian = [&](const Eigen::VectorXd& z) {
+      Eigen::VectorXd f(nx);
+      Eigen::MatrixXd J(nx, n);
+      plant.dynamicsJacobian(z.data(), z.data() + nx, z.data() + nx + nu, f.data(), J);
+      return Eigen::VectorXd(J.transpose() * c);
+    };
+    Eigen::MatrixXd H(n, n);
+    plant.dynamicsHessian(w.data(), w.data() + nx, w.data() + nx + nu, c.data(), H);
+    const std::string at = what + ", trial " + std::to_string(trial);
+    expectHessianMatchesGradientDifferences(H, w, lo, hi, weightedJacobian, at + ", plant");
+    if (p.running_cost) {  // l(x, u) over [x | u]
+      const Eigen::VectorXd xu = w.head(nx + nu);
+      const auto gradient = [&](const Eigen::VectorXd& z) {
+        Eigen::VectorXd g(nx + nu);
+        p.running_cost->gradient(z.data(), z.data() + nx, g);
+        return g;
+      };
+      Eigen::MatrixXd Hl(nx + nu, nx + nu);
+      p.running_cost->hessian(xu.data(), xu.data() + nx, Hl);
+      expectHessianMatchesGradientDifferences(Hl, xu, lo.head(nx + nu), hi.head(nx + nu), gradient,
+                                              at + ", running cost");
+    }
+    if (p.final_cost) {
+      const Eigen::VectorXd x = w.head(nx);
+      const auto gradient = [&](const Eigen::VectorXd& z) {
+        Eigen::VectorXd g(nx);
+        p.final_cost->gradient(z.data(), g);
+        return g;
+      };
+      Eigen::MatrixXd Hf(nx, nx);
+      p.final_cost->hessian(x.data(), Hf);
+      expectHessianMatchesGradientDifferences(Hf, x, lo.head(nx), hi.head(nx), gradient,
+                                              at + ", final cost");
+    }
+  }
+}
+
+// The problem as stated, and augmented: AugmentedPlant over its plant and the padded costs.
+TEST_P(EveryProblem, PlantHessianMatchesFiniteDifferences) {
+  const TrajectoryProblem p = problem();
+  expectSecondDerivativesMatch(p, "shared");
+  expectSecondDerivativesMatch(augmentProblem(p), "augmented");
 }
 
 // Every transcription in both formulations, with the transcription's own cost quadrature,

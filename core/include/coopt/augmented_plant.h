@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "coopt/plant.h"
 
@@ -25,12 +26,19 @@ class AugmentedPlant final : public Plant {
   void dynamics(const double* y, const double* u, const double* p, double* ydot) const override;
   void dynamicsJacobian(const double* y, const double* u, const double* p, double* ydot,
                         Eigen::Ref<Eigen::MatrixXd> jacobian) const override;
+  /// The alpha rows have zero dynamics, so only the first nx weights matter.
+  void dynamicsHessian(const double* y, const double* u, const double* p, const double* weights,
+                       Eigen::Ref<Eigen::MatrixXd> hessian) const override;
 
  private:
   std::shared_ptr<const Plant> base_;
   int nx_, nu_, np_;
-  // Scratch for the base Jacobian, so an evaluation allocates nothing (not thread-safe).
-  mutable Eigen::MatrixXd base_jacobian_;
+  // Scratch for the base Jacobian and Hessian, so an evaluation allocates nothing (not
+  // thread-safe).
+  mutable Eigen::MatrixXd base_jacobian_, base_hessian_;
+  // The augmented index of each base column [x | u | alpha]: x i -> i, u i -> nx + np + i,
+  // alpha i -> nx + i.
+  std::vector<int> column_of_;
 };
 
 }  // namespace coopt

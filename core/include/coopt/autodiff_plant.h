@@ -1,5 +1,7 @@
 // coopt/autodiff_plant.h: turns a templated dynamics functor into a Plant whose Jacobian
-// is exact, computed by forward-mode automatic differentiation with ceres::Jet.
+// and weighted Hessian are exact, computed by forward-mode automatic differentiation:
+// the Jacobian with ceres::Jet, the Hessian with coopt::HessianJet (hessian_jet.h), both
+// seeded in the order [x | u | p].
 //
 // The functor contract (compare Ceres' AutoDiffCostFunction):
 //   - static constexpr int kStates, kInputs, kParams (kParams may be 0);
@@ -7,7 +9,9 @@
 //   - template <typename T> void operator()(const T* x, const T* u, const T* p, T* xdot) const.
 //
 // The Jet width kStates + kInputs + kParams is a compile-time constant, so one evaluation
-// allocates nothing.
+// allocates nothing. The functor must compile for double, ceres::Jet and HessianJet: use
+// unqualified sin/cos/sqrt and T(c) for constants. A Hessian evaluation holds every
+// intermediate HessianJet (N^2 + N + 1 doubles each) on the stack.
 #pragma once
 
 #include <array>
@@ -16,6 +20,7 @@
 
 #include <ceres/jet.h>
 
+#include "coopt/hessian_jet.h"
 #include "coopt/plant.h"
 
 namespace coopt {
@@ -28,6 +33,7 @@ class AutoDiffPlant final : public Plant {
   static constexpr int kParams = Functor::kParams;
   static constexpr int kWidth = kStates + kInputs + kParams;
   using Jet = ceres::Jet<double, kWidth>;
+  using HJet = HessianJet<kWidth>;
 
   explicit AutoDiffPlant(Functor functor = Functor()) : functor_(std::move(functor)) {}
 
@@ -60,6 +66,24 @@ class AutoDiffPlant final : public Plant {
       xdot[r] = out[r].a;
       jacobian.row(r) = out[r].v.transpose();
     }
+  }
+
+  void dynamicsHessian(const double* x, const double* u, const double* p, const double* weights,
+                       Eigen::Ref<Eigen::MatrixXd> hessian) const override {
+    // Seeded in place (Jet(z_i, i) as above): a temporary per entry would copy a whole
+    // HessianJet (2.7 KB for the bat).
+    std::array<HJet, kWidth> seeded;
+    for (int i = 0; i < kStates; ++i) seeded[i].a = x[i];
+    for (int i = 0; i < kInputs; ++i) seeded[kStates + i].a = u[i];
+    for (int i = 0; i < kParams; ++i) seeded[kStates + kInputs + i].a = p[i];
+    for (int i = 0; i < kWidth; ++i) seeded[i].v(i) = 1.0;
+    std::array<HJet, kStates> out;
+    functor_(seeded.data(), seeded.data() + kStates, seeded.data() + kStates + kInputs,
+             out.data());
+    hessian.setZero();
+    // A weight of exactly 0 skips its row: less work, and 0 * inf cannot make a NaN.
+    for (int r = 0; r < kStates; ++r)
+      if (weights[r] != 0.0) hessian.noalias() += weights[r] * out[r].h;
   }
 
  private:

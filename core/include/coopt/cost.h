@@ -1,5 +1,6 @@
 // coopt/cost.h: running cost l(x, u) and final cost J_f(x) (thesis eq. 3.1), each written
-// once as a templated functor and differentiated with ceres::Jet.
+// once as a templated functor and differentiated with ceres::Jet (gradient) and
+// coopt::HessianJet (Hessian).
 //
 //   struct InputEnergy {                    // l = u^T u
 //     static constexpr int kStates = 2, kInputs = 1;
@@ -15,6 +16,8 @@
 #include <ceres/jet.h>
 #include <Eigen/Core>
 
+#include "coopt/hessian_jet.h"
+
 namespace coopt {
 
 class RunningCost {
@@ -25,6 +28,8 @@ class RunningCost {
   virtual double value(const double* x, const double* u) const = 0;
   /// Value and gradient [dl/dx, dl/du] (size numStates() + numInputs()).
   virtual double gradient(const double* x, const double* u, Eigen::Ref<Eigen::VectorXd> grad) const = 0;
+  /// The Hessian d^2 l / d[x; u]^2, symmetric, (numStates() + numInputs()) square, sized by the caller.
+  virtual void hessian(const double* x, const double* u, Eigen::Ref<Eigen::MatrixXd> hess) const = 0;
 };
 
 class FinalCost {
@@ -33,6 +38,8 @@ class FinalCost {
   virtual int numStates() const = 0;
   virtual double value(const double* x) const = 0;
   virtual double gradient(const double* x, Eigen::Ref<Eigen::VectorXd> grad) const = 0;
+  /// The Hessian d^2 J_f / dx^2, symmetric, numStates() square, sized by the caller.
+  virtual void hessian(const double* x, Eigen::Ref<Eigen::MatrixXd> hess) const = 0;
 };
 
 template <typename Functor>
@@ -40,6 +47,7 @@ class AutoDiffRunningCost final : public RunningCost {
  public:
   static constexpr int kStates = Functor::kStates, kInputs = Functor::kInputs;
   using Jet = ceres::Jet<double, kStates + kInputs>;
+  using HJet = HessianJet<kStates + kInputs>;
   explicit AutoDiffRunningCost(Functor f = Functor()) : f_(f) {}
   int numStates() const override { return kStates; }
   int numInputs() const override { return kInputs; }
@@ -52,6 +60,12 @@ class AutoDiffRunningCost final : public RunningCost {
     grad = l.v;
     return l.a;
   }
+  void hessian(const double* x, const double* u, Eigen::Ref<Eigen::MatrixXd> hess) const override {
+    std::array<HJet, kStates + kInputs> z;
+    for (int i = 0; i < kStates; ++i) z[i] = HJet(x[i], i);
+    for (int i = 0; i < kInputs; ++i) z[kStates + i] = HJet(u[i], kStates + i);
+    hess = f_(z.data(), z.data() + kStates).h;
+  }
 
  private:
   Functor f_;
@@ -62,6 +76,7 @@ class AutoDiffFinalCost final : public FinalCost {
  public:
   static constexpr int kStates = Functor::kStates;
   using Jet = ceres::Jet<double, kStates>;
+  using HJet = HessianJet<kStates>;
   explicit AutoDiffFinalCost(Functor f = Functor()) : f_(f) {}
   int numStates() const override { return kStates; }
   double value(const double* x) const override { return f_(x); }
@@ -71,6 +86,11 @@ class AutoDiffFinalCost final : public FinalCost {
     const Jet j = f_(z.data());
     grad = j.v;
     return j.a;
+  }
+  void hessian(const double* x, Eigen::Ref<Eigen::MatrixXd> hess) const override {
+    std::array<HJet, kStates> z;
+    for (int i = 0; i < kStates; ++i) z[i] = HJet(x[i], i);
+    hess = f_(z.data()).h;
   }
 
  private:

@@ -53,6 +53,12 @@ class Plant {
   virtual void dynamicsJacobian(const double* x, const double* u, const double* p,
                                 double* xdot, Eigen::Ref<Eigen::MatrixXd> jacobian) const = 0;
 
+  /// The weighted Hessian sum_i weights[i] * d^2 f_i / d[x; u; p]^2 (numStates() weights),
+  /// a symmetric jacobianCols() x jacobianCols() matrix the caller has sized: the second
+  /// derivatives the exact Hessian of the Lagrangian is built from.
+  virtual void dynamicsHessian(const double* x, const double* u, const double* p,
+                               const double* weights, Eigen::Ref<Eigen::MatrixXd> hessian) const = 0;
+
   int jacobianCols() const { return numStates() + numInputs() + numParams(); }
 };
 

@@ -1,0 +1,321 @@
+// coopt/hessian_jet.h: a second-order forward-mode automatic-differentiation scalar.
+//
+// WHY IT EXISTS. The exact Hessian of the Lagrangian needs second derivatives of the
+// plant and costs. ceres::Jet (Ceres 2.1) is first order only, and the usual trick of
+// nesting it, Jet<Jet<double, N>, N>, does not compile with our plants: `2.0 * jet` has no
+// overload for the inner scalar, and Eigen's `Scalar(0)` (setZero, LLT) cannot construct
+// a nested Jet. HessianJet<N> carries the value, gradient and full Hessian of one
+// quantity with respect to N inputs, and works wherever ceres::Jet does in our functors.
+//
+//   HessianJet<2> x(1.5, 0), y(-0.5, 1);        // the variables z_0 = 1.5, z_1 = -0.5
+//   HessianJet<2> f = sin(x * y) / (1.0 + x * x);
+//   // f.a = f(z), f.v = grad f(z), f.h = the 2 x 2 Hessian of f at z.
+//
+// Every operation applies the second-order chain rule: for f -> phi(f),
+//   a = phi(f.a),  v = phi'(f.a) f.v,  h = phi'(f.a) f.h + phi''(f.a) f.v f.v^T,
+// and for two arguments the product rule's cross terms f.v g.v^T + g.v f.v^T.
+//
+// Pitfalls:
+//  1. The constructor from double is explicit (as ceres::Jet's): write T(0.0), not
+//     `T x = 0.0;`; the double-HessianJet overloads handle constants.
+//  2. Call the functions unqualified (sin(x), as Eigen and our functors do): they are
+//     hidden friends, found by argument-dependent lookup only; coopt::sin(x) and
+//     std::sin(x) do not compile.
+//  3. Size: a HessianJet<N> holds N^2 + N + 1 doubles, 2.7 KB for N = 18, and never
+//     allocates. A functor's 6 x 6 matrix of them and its LLT take a few hundred KB of
+//     STACK: call it on a thread with a normal (MB-sized) stack.
+//  4. Cost grows as N^2 per operation (a Jacobian's as N): the bat plant's Hessian
+//     (N = 18) costs about 8 of its Jacobians (benchmarks/README.md).
+//  5. Non-smooth functions (abs, comparisons, branches) give the derivatives of the branch
+//     taken; abs has zero second derivative, also at 0.
+//  6. pow(f, g) with a HessianJet exponent goes through log(f.a): it needs f.a > 0.
+//  7. Eigen mixes HessianJets only with HessianJets (no ScalarBinaryOpTraits): a double
+//     matrix times a HessianJet matrix does not compile. The plants need no such mix.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+#include <Eigen/Core>
+
+namespace coopt {
+
+template <int N>
+struct HessianJet {
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+
+  double a;
+  Vector v;
+  Matrix h;
+
+  HessianJet() : a(0.0), v(Vector::Zero()), h(Matrix::Zero()) {}
+  explicit HessianJet(double value) : a(value), v(Vector::Zero()), h(Matrix::Zero()) {}
+  /// The variable z_k = value: gradient e_k, Hessian zero.
+  HessianJet(double value, int k) : HessianJet(value) { v(k) = 1.0; }
+
+  HessianJet& operator+=(const HessianJet& g) { a += g.a; v += g.v; h += g.h; return *this; }
+  HessianJet& operator-=(const HessianJet& g) { a -= g.a; v -= g.v; h -= g.h; return *this; }
+  HessianJet& operator*=(const HessianJet& g) { product(*this, g, *this); return *this; }
+  HessianJet& operator/=(const HessianJet& g) { quotient(*this, g, *this); return *this; }
+  HessianJet& operator+=(double s) { a += s; return *this; }
+  HessianJet& operator-=(double s) { a -= s; return *this; }
+  HessianJet& operator*=(double s) { a *= s; v *= s; h *= s; return *this; }
+  HessianJet& operator/=(double s) { a /= s; v *= 1.0 / s; h *= 1.0 / s; return *this; }
+
+  // The operators and functions are hidden friends: found by argument-dependent lookup
+  // (as Eigen's `using std::sqrt; sqrt(x)` and our functors need), never by a qualified
+  // coopt::sin, and kept out of every other overload set.
+  friend HessianJet operator+(const HessianJet& f) { return f; }
+  friend HessianJet operator-(const HessianJet& f) { return linear(f, -f.a, -1.0); }
+  friend HessianJet operator+(const HessianJet& f, const HessianJet& g) {
+    HessianJet r{NoInit()};
+    r.h = f.h + g.h;
+    r.v = f.v + g.v;
+    r.a = f.a + g.a;
+    return r;
+  }
+  friend HessianJet operator-(const HessianJet& f, const HessianJet& g) {
+    HessianJet r{NoInit()};
+    r.h = f.h - g.h;
+    r.v = f.v - g.v;
+    r.a = f.a - g.a;
+    return r;
+  }
+  friend HessianJet operator*(const HessianJet& f, const HessianJet& g) {
+    HessianJet r{NoInit()};
+    product(f, g, r);
+    return r;
+  }
+  friend HessianJet operator/(const HessianJet& f, const HessianJet& g) {
+    HessianJet r{NoInit()};
+    quotient(f, g, r);
+    return r;
+  }
+  friend HessianJet operator+(const HessianJet& f, double s) { return shifted(f, f.a + s); }
+  friend HessianJet operator+(double s, const HessianJet& f) { return shifted(f, s + f.a); }
+  friend HessianJet operator-(const HessianJet& f, double s) { return shifted(f, f.a - s); }
+  friend HessianJet operator-(double s, const HessianJet& f) { return linear(f, s - f.a, -1.0); }
+  friend HessianJet operator*(const HessianJet& f, double s) { return linear(f, f.a * s, s); }
+  friend HessianJet operator*(double s, const HessianJet& f) { return linear(f, s * f.a, s); }
+  friend HessianJet operator/(const HessianJet& f, double s) { return linear(f, f.a / s, 1.0 / s); }
+  friend HessianJet operator/(double s, const HessianJet& g) {  // phi(g) = s / g
+    const double q = s / g.a, inv = 1.0 / g.a;
+    return unary(g, q, -q * inv, 2.0 * q * inv * inv);
+  }
+
+  // Comparisons look at the value only, as ceres::Jet's do.
+#define COOPT_HESSIAN_JET_COMPARISON(op)                                                  \
+  friend bool operator op(const HessianJet& f, const HessianJet& g) { return f.a op g.a; } \
+  friend bool operator op(const HessianJet& f, double s) { return f.a op s; }              \
+  friend bool operator op(double s, const HessianJet& g) { return s op g.a; }
+  COOPT_HESSIAN_JET_COMPARISON(<)
+  COOPT_HESSIAN_JET_COMPARISON(>)
+  COOPT_HESSIAN_JET_COMPARISON(<=)
+  COOPT_HESSIAN_JET_COMPARISON(>=)
+  COOPT_HESSIAN_JET_COMPARISON(==)
+  COOPT_HESSIAN_JET_COMPARISON(!=)
+#undef COOPT_HESSIAN_JET_COMPARISON
+
+  // Elementary functions: unary(f, phi, phi', phi'') at f.a.
+  friend HessianJet sin(const HessianJet& f) {
+    const double s = std::sin(f.a);
+    return unary(f, s, std::cos(f.a), -s);
+  }
+  friend HessianJet cos(const HessianJet& f) {
+    const double c = std::cos(f.a);
+    return unary(f, c, -std::sin(f.a), -c);
+  }
+  friend HessianJet tan(const HessianJet& f) {
+    const double t = std::tan(f.a), d1 = 1.0 + t * t;
+    return unary(f, t, d1, 2.0 * t * d1);
+  }
+  friend HessianJet asin(const HessianJet& f) {
+    const double d1 = 1.0 / std::sqrt(1.0 - f.a * f.a);
+    return unary(f, std::asin(f.a), d1, f.a * d1 * d1 * d1);
+  }
+  friend HessianJet acos(const HessianJet& f) {
+    const double d1 = -1.0 / std::sqrt(1.0 - f.a * f.a);
+    return unary(f, std::acos(f.a), d1, f.a * d1 * d1 * d1);
+  }
+  friend HessianJet atan(const HessianJet& f) {
+    const double d1 = 1.0 / (1.0 + f.a * f.a);
+    return unary(f, std::atan(f.a), d1, -2.0 * f.a * d1 * d1);
+  }
+  friend HessianJet sinh(const HessianJet& f) {
+    const double s = std::sinh(f.a);
+    return unary(f, s, std::cosh(f.a), s);
+  }
+  friend HessianJet cosh(const HessianJet& f) {
+    const double c = std::cosh(f.a);
+    return unary(f, c, std::sinh(f.a), c);
+  }
+  friend HessianJet tanh(const HessianJet& f) {
+    const double t = std::tanh(f.a), d1 = 1.0 - t * t;
+    return unary(f, t, d1, -2.0 * t * d1);
+  }
+  friend HessianJet exp(const HessianJet& f) {
+    const double e = std::exp(f.a);
+    return unary(f, e, e, e);
+  }
+  friend HessianJet log(const HessianJet& f) {
+    const double inv = 1.0 / f.a;
+    return unary(f, std::log(f.a), inv, -inv * inv);
+  }
+  friend HessianJet sqrt(const HessianJet& f) {
+    const double s = std::sqrt(f.a), d1 = 0.5 / s;
+    return unary(f, s, d1, -d1 * d1 / s);
+  }
+  friend HessianJet abs(const HessianJet& f) {
+    return linear(f, std::abs(f.a), std::copysign(1.0, f.a));
+  }
+  friend HessianJet fabs(const HessianJet& f) { return abs(f); }
+  friend HessianJet pow(const HessianJet& f, double b) {
+    // Guarded so that b = 0 or 1 at f.a = 0 gives 0, not 0 * inf.
+    const double d1 = b == 0.0 ? 0.0 : b * std::pow(f.a, b - 1.0);
+    const double d2 = b == 0.0 || b == 1.0 ? 0.0 : b * (b - 1.0) * std::pow(f.a, b - 2.0);
+    return unary(f, std::pow(f.a, b), d1, d2);
+  }
+  // Two arguments: binary(f, g, phi, phi_f, phi_g, phi_ff, phi_fg, phi_gg).
+  friend HessianJet pow(const HessianJet& f, const HessianJet& g) {  // exp(g log f): f.a > 0
+    const double p = std::pow(f.a, g.a), l = std::log(f.a), pf = p / f.a;
+    return binary(f, g, p, g.a * pf, p * l, g.a * (g.a - 1.0) * pf / f.a,
+                  pf * (1.0 + g.a * l), p * l * l);
+  }
+  friend HessianJet atan2(const HessianJet& y, const HessianJet& x) {
+    const double r2 = x.a * x.a + y.a * y.a, c = 1.0 / (r2 * r2);
+    return binary(y, x, std::atan2(y.a, x.a), x.a / r2, -y.a / r2, -2.0 * x.a * y.a * c,
+                  (y.a * y.a - x.a * x.a) * c, 2.0 * x.a * y.a * c);
+  }
+  friend HessianJet hypot(const HessianJet& x, const HessianJet& y) {
+    const double n = std::hypot(x.a, y.a), c = 1.0 / (n * n * n);
+    return binary(x, y, n, x.a / n, y.a / n, y.a * y.a * c, -x.a * y.a * c, x.a * x.a * c);
+  }
+
+  // Classification looks at every part: a NaN in one derivative is a NaN.
+  friend bool isfinite(const HessianJet& f) {
+    return std::isfinite(f.a) && f.v.allFinite() && f.h.allFinite();
+  }
+  friend bool isnan(const HessianJet& f) { return std::isnan(f.a) || f.v.hasNaN() || f.h.hasNaN(); }
+  friend bool isinf(const HessianJet& f) {
+    return std::isinf(f.a) || f.v.array().isInf().any() || f.h.array().isInf().any();
+  }
+  friend std::ostream& operator<<(std::ostream& os, const HessianJet& f) {
+    return os << "[" << f.a << " ; " << f.v.transpose() << "]";
+  }
+
+ private:
+  // For results that overwrite every member: skips zeroing 8 (N^2 + N + 1) bytes, which
+  // was a quarter of the bat plant's Hessian time.
+  struct NoInit {};
+  explicit HessianJet(NoInit) {}
+
+  // The kernels write h column by column, then v, then a, and read column j of f.h and
+  // g.h only to write column j of r.h, so r may alias f or g (x *= x is correct). They
+  // add the outer products in symmetric pairs first (p_ij + p_ji), so h stays symmetric
+  // to the last bit. A column loop with f.v(j), g.v(j) held in registers measured 10 %
+  // faster on the bat plant than Eigen's fused lazyProduct, which reloads them per packet
+  // (it cannot rule out r.h aliasing f.v).
+  static void product(const HessianJet& f, const HessianJet& g, HessianJet& r) {
+    for (int j = 0; j < N; ++j) {
+      const double fj = f.v(j), gj = g.v(j);
+      r.h.col(j) = f.a * g.h.col(j) + g.a * f.h.col(j) + (f.v * gj + g.v * fj);
+    }
+    r.v = f.a * g.v + g.a * f.v;
+    r.a = f.a * g.a;
+  }
+  // q = f / g directly: f = q g differentiated twice, solved for q's terms.
+  static void quotient(const HessianJet& f, const HessianJet& g, HessianJet& q) {
+    const double inv = 1.0 / g.a, qa = f.a / g.a;
+    const Vector qv = (f.v - qa * g.v) * inv;
+    for (int j = 0; j < N; ++j) {
+      const double qj = qv(j), gj = g.v(j);
+      q.h.col(j) = (f.h.col(j) - qa * g.h.col(j) - (qv * gj + g.v * qj)) * inv;
+    }
+    q.v = qv;
+    q.a = qa;
+  }
+  // phi linear in f (phi'' = 0): no outer product to form.
+  static HessianJet linear(const HessianJet& f, double value, double d1) {
+    HessianJet r{NoInit()};
+    r.h = d1 * f.h;
+    r.v = d1 * f.v;
+    r.a = value;
+    return r;
+  }
+  static HessianJet shifted(const HessianJet& f, double value) {
+    HessianJet r{NoInit()};
+    r.h = f.h;
+    r.v = f.v;
+    r.a = value;
+    return r;
+  }
+  static HessianJet unary(const HessianJet& f, double value, double d1, double d2) {
+    HessianJet r{NoInit()};
+    for (int j = 0; j < N; ++j) r.h.col(j) = d1 * f.h.col(j) + d2 * (f.v * f.v(j));
+    r.v = d1 * f.v;
+    r.a = value;
+    return r;
+  }
+  static HessianJet binary(const HessianJet& f, const HessianJet& g, double value, double df,
+                           double dg, double dff, double dfg, double dgg) {
+    HessianJet r{NoInit()};
+    for (int j = 0; j < N; ++j) {
+      const double fj = f.v(j), gj = g.v(j);
+      r.h.col(j) = df * f.h.col(j) + dg * g.h.col(j) + dff * (f.v * fj) + dgg * (g.v * gj) +
+                   dfg * (f.v * gj + g.v * fj);
+    }
+    r.v = df * f.v + dg * g.v;
+    r.a = value;
+    return r;
+  }
+};
+
+}  // namespace coopt
+
+// What Eigen's decompositions ask of a scalar (LLT, LDLT, PartialPivLU, inverse).
+namespace Eigen {
+template <int N>
+struct NumTraits<coopt::HessianJet<N>> {
+  // Real is the jet, not double: LLT stores sqrt(RealScalar(diagonal)) back into the
+  // matrix, so a double Real would drop the pivots' derivatives.
+  using Real = coopt::HessianJet<N>;
+  using NonInteger = Real;
+  using Nested = Real;
+  using Literal = Real;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,  // Eigen must construct elements, not memcpy into them
+    ReadCost = 1,
+    AddCost = N * N + N + 1,    // in doubles: Eigen's unrolling limits use these
+    MulCost = 4 * N * N + 3 * N + 1,
+  };
+  static Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
+  static Real dummy_precision() { return Real(1e-12); }  // Eigen's value for double
+  static Real highest() { return Real(std::numeric_limits<double>::max()); }
+  static Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
+  static Real infinity() { return Real(std::numeric_limits<double>::infinity()); }
+  static Real quiet_NaN() { return Real(std::numeric_limits<double>::quiet_NaN()); }
+  static int digits10() { return std::numeric_limits<double>::digits10; }
+  static int digits() { return std::numeric_limits<double>::digits; }
+};
+}  // namespace Eigen
+
+// LDLT's solve takes its zero-pivot threshold from std::numeric_limits<Scalar>::min().
+namespace std {
+template <int N>
+class numeric_limits<coopt::HessianJet<N>> : public numeric_limits<double> {
+  using J = coopt::HessianJet<N>;
+
+ public:
+  static J min() noexcept { return J(numeric_limits<double>::min()); }
+  static J max() noexcept { return J(numeric_limits<double>::max()); }
+  static J lowest() noexcept { return J(numeric_limits<double>::lowest()); }
+  static J epsilon() noexcept { return J(numeric_limits<double>::epsilon()); }
+  static J infinity() noexcept { return J(numeric_limits<double>::infinity()); }
+  static J quiet_NaN() noexcept { return J(numeric_limits<double>::quiet_NaN()); }
+};
+}  // namespace std

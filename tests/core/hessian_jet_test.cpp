@@ -1,0 +1,281 @@
+// HessianJet against closed-form first and second derivatives, and through Eigen's LLT.
+#include "coopt/hessian_jet.h"
+
+#include <cmath>
+#include <memory>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "coopt/augmented_problem.h"
+#include "coopt/cost.h"
+#include "core/test_plants.h"
+
+namespace coopt {
+namespace {
+
+using J = HessianJet<2>;
+using Vec = Eigen::Vector2d;
+using Mat = Eigen::Matrix2d;
+
+// A jet from its closed form, built without any HessianJet arithmetic.
+J make(double a, const Vec& v, const Mat& h) {
+  J j;
+  j.a = a;
+  j.v = v;
+  j.h = h;
+  return j;
+}
+
+void expectJet(const J& j, double a, const Vec& v, const Mat& h, const char* what) {
+  const double tol = 1e-12 * (1.0 + std::abs(a) + v.cwiseAbs().maxCoeff() + h.cwiseAbs().maxCoeff());
+  EXPECT_NEAR(j.a, a, tol) << what;
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(j.v(i), v(i), tol) << what << ", d/dz_" << i;
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 2; ++k)
+      EXPECT_NEAR(j.h(i, k), h(i, k), tol) << what << ", h(" << i << "," << k << ")";
+  EXPECT_TRUE(j.h == j.h.transpose()) << what << ": asymmetric";
+}
+
+Mat sym(double xx, double xy, double yy) { return (Mat() << xx, xy, xy, yy).finished(); }
+
+// Two points (x, y); F = x^2 y and G = 1 + x^2 in closed form.
+class HessianJetAt : public ::testing::TestWithParam<Vec> {
+ protected:
+  double x = GetParam()(0), y = GetParam()(1);
+  J X{x, 0}, Y{y, 1};
+  J F = make(x * x * y, Vec(2 * x * y, x * x), sym(2 * y, 2 * x, 0));
+  J G = make(1 + x * x, Vec(2 * x, 0), sym(2, 0, 0));
+};
+
+TEST_P(HessianJetAt, ConstructorsSeedValueAndDirection) {
+  expectJet(J(), 0, Vec::Zero(), Mat::Zero(), "default");
+  expectJet(J(3.5), 3.5, Vec::Zero(), Mat::Zero(), "constant");
+  expectJet(X, x, Vec(1, 0), Mat::Zero(), "variable 0");
+  expectJet(Y, y, Vec(0, 1), Mat::Zero(), "variable 1");
+  expectJet(X * X * Y, x * x * y, F.v, F.h, "x * x * y");
+}
+
+TEST_P(HessianJetAt, ArithmeticMatchesClosedForms) {
+  expectJet(+F, F.a, F.v, F.h, "+F");
+  expectJet(-F, -F.a, -F.v, -F.h, "-F");
+  expectJet(F + G, F.a + G.a, F.v + G.v, F.h + G.h, "F + G");
+  expectJet(F - G, F.a - G.a, F.v - G.v, F.h - G.h, "F - G");
+  // F G = x^2 y + x^4 y.
+  expectJet(F * G, x * x * y + std::pow(x, 4) * y,
+            Vec(2 * x * y + 4 * std::pow(x, 3) * y, x * x + std::pow(x, 4)),
+            sym(2 * y + 12 * x * x * y, 2 * x + 4 * std::pow(x, 3), 0), "F * G");
+  // F / G = y (1 - s), s = 1 / (1 + x^2).
+  const double s = 1 / (1 + x * x);
+  expectJet(F / G, y * (1 - s), Vec(2 * x * y * s * s, 1 - s),
+            sym(y * (2 * s * s - 8 * x * x * s * s * s), 2 * x * s * s, 0), "F / G");
+  expectJet(F + 2.0, F.a + 2, F.v, F.h, "F + 2");
+  expectJet(2.0 + F, F.a + 2, F.v, F.h, "2 + F");
+  expectJet(F - 2.0, F.a - 2, F.v, F.h, "F - 2");
+  expectJet(2.0 - F, 2 - F.a, -F.v, -F.h, "2 - F");
+  expectJet(F * 3.0, 3 * F.a, 3 * F.v, 3 * F.h, "F * 3");
+  expectJet(3.0 * F, 3 * F.a, 3 * F.v, 3 * F.h, "3 * F");
+  expectJet(F / 4.0, F.a / 4, F.v / 4, F.h / 4, "F / 4");
+  expectJet(4.0 / G, 4 * s, Vec(-8 * x * s * s, 0), sym(-8 * s * s + 32 * x * x * s * s * s, 0, 0), "4 / G");
+}
+
+TEST_P(HessianJetAt, CompoundAssignmentsEqualTheirOperatorsAndMayAlias) {
+  const auto same = [](const J& a, const J& b, const char* what) { expectJet(a, b.a, b.v, b.h, what); };
+  J r = F;
+  same(r += G, F + G, "+=");
+  same((r = F) -= G, F - G, "-=");
+  same((r = F) *= G, F * G, "*=");
+  same((r = F) /= G, F / G, "/=");
+  same((r = F) += 2.0, F + 2.0, "+= 2");
+  same((r = F) -= 2.0, F - 2.0, "-= 2");
+  same((r = F) *= 3.0, F * 3.0, "*= 3");
+  same((r = F) /= 4.0, F / 4.0, "/= 4");
+  same((r = F) *= r, F * F, "r *= r");
+  same((r = F) /= r, J(1.0), "r /= r");
+  same((r = F) -= r, J(0.0), "r -= r");
+}
+
+TEST_P(HessianJetAt, ComparisonsUseTheValue) {
+  const J lo(1.0), hi(2.0, 0);
+  EXPECT_TRUE(lo < hi && hi > lo && lo <= hi && hi >= lo && lo != hi && !(lo == hi));
+  EXPECT_TRUE(lo == J(1.0, 1) && lo <= J(1.0) && lo >= J(1.0));
+  EXPECT_TRUE(lo < 1.5 && 1.5 < hi && hi > 1.5 && 1.5 > lo && lo <= 1.0 && 1.0 <= lo);
+  EXPECT_TRUE(hi >= 2.0 && 2.0 >= hi && lo == 1.0 && 1.0 == lo && lo != 2.0 && 2.0 != lo);
+  EXPECT_FALSE(lo > 1.0 || 1.0 > lo || lo < 1.0 || 1.0 < lo);
+}
+
+// phi(U) by the chain rule with phi', phi'' written independently of the header, for
+// U = x y + x / 2 (|U| < 1 at both points) and W = 2 + x^2 + y^2 (> 1).
+TEST_P(HessianJetAt, FunctionsFollowTheChainRule) {
+  const J U = make(x * y + 0.5 * x, Vec(y + 0.5, x), sym(0, 1, 0));
+  const J W = make(2 + x * x + y * y, Vec(2 * x, 2 * y), sym(2, 0, 2));
+  const auto expectPhi = [](const J& j, const J& u, double phi, double d1, double d2, const char* what) {
+    expectJet(j, phi, d1 * u.v, d1 * u.h + d2 * u.v * u.v.transpose(), what);
+  };
+  const double u = U.a, w = W.a;
+  expectPhi(sin(U), U, std::sin(u), std::cos(u), -std::sin(u), "sin");
+  expectPhi(cos(U), U, std::cos(u), -std::sin(u), -std::cos(u), "cos");
+  expectPhi(tan(U), U, std::tan(u), 1 / std::pow(std::cos(u), 2),
+            2 * std::sin(u) / std::pow(std::cos(u), 3), "tan");
+  expectPhi(asin(U), U, std::asin(u), std::pow(1 - u * u, -0.5), u * std::pow(1 - u * u, -1.5), "asin");
+  expectPhi(acos(U), U, std::acos(u), -std::pow(1 - u * u, -0.5), -u * std::pow(1 - u * u, -1.5), "acos");
+  expectPhi(atan(U), U, std::atan(u), 1 / (1 + u * u), -2 * u / std::pow(1 + u * u, 2), "atan");
+  expectPhi(sinh(U), U, std::sinh(u), std::cosh(u), std::sinh(u), "sinh");
+  expectPhi(cosh(U), U, std::cosh(u), std::sinh(u), std::cosh(u), "cosh");
+  expectPhi(tanh(U), U, std::tanh(u), 1 / std::pow(std::cosh(u), 2),
+            -2 * std::sinh(u) / std::pow(std::cosh(u), 3), "tanh");
+  expectPhi(exp(U), U, std::exp(u), std::exp(u), std::exp(u), "exp");
+  expectPhi(log(W), W, std::log(w), 1 / w, -1 / (w * w), "log");
+  expectPhi(sqrt(W), W, std::sqrt(w), 0.5 / std::sqrt(w), -0.25 * std::pow(w, -1.5), "sqrt");
+  const double sign = u < 0 ? -1 : 1;
+  expectPhi(abs(U), U, std::abs(u), sign, 0, "abs");
+  expectPhi(fabs(U), U, std::abs(u), sign, 0, "fabs");
+  expectPhi(pow(W, 2.5), W, std::pow(w, 2.5), 2.5 * std::pow(w, 1.5), 3.75 * std::pow(w, 0.5),
+            "pow(W, 2.5)");
+  expectPhi(pow(U, 2.0), U, u * u, 2 * u, 2, "pow(U, 2)");
+  expectPhi(pow(J(0.0, 0), 1.0), J(0.0, 0), 0, 1, 0, "pow(0, 1)");
+}
+
+// Two-argument functions of the variables themselves: their Hessian is the partials matrix.
+TEST_P(HessianJetAt, TwoArgumentFunctionsMatchClosedForms) {
+  const double r2 = x * x + y * y, r = std::sqrt(r2);
+  expectJet(atan2(Y, X), std::atan2(y, x), Vec(-y / r2, x / r2),
+            sym(2 * x * y / (r2 * r2), (y * y - x * x) / (r2 * r2), -2 * x * y / (r2 * r2)), "atan2(y, x)");
+  expectJet(hypot(X, Y), r, Vec(x / r, y / r), sym(y * y / (r * r2), -x * y / (r * r2), x * x / (r * r2)),
+            "hypot");
+  // W^Y with W = 2 + x^2 + y^2 > 0 tests pow(J, J) with a curved base too.
+  const J W = make(2 + x * x + y * y, Vec(2 * x, 2 * y), sym(2, 0, 2));
+  const double w = W.a, p = std::pow(w, y), l = std::log(w);
+  // d/dx = p y 2x / w; d/dy = p (l + 2 y^2 / w) =: p m.
+  const double m = l + 2 * y * y / w;
+  const double pxx = p * (2 * y / w + 4 * x * x * y * (y - 1) / (w * w));
+  const double pxy = p * (2 * x / w) * (y * m + 1 - 2 * y * y / w);
+  const double pyy = p * (m * m + 2 * y / w + 4 * y / w - 4 * y * y * y / (w * w));
+  expectJet(pow(W, Y), p, Vec(p * 2 * x * y / w, p * m), sym(pxx, pxy, pyy), "pow(W, y)");
+}
+
+// f = sin(x y) / (1 + x^2), the header's example, with its Hessian worked by hand.
+TEST_P(HessianJetAt, ExampleFunctionMatchesItsHessian) {
+  const double s = std::sin(x * y), c = std::cos(x * y), g = 1 / (1 + x * x);
+  const double gx = -2 * x * g * g, gxx = -2 * g * g + 8 * x * x * g * g * g;
+  const J f = sin(X * Y) / (1.0 + X * X);
+  expectJet(f, s * g, Vec(y * c * g + s * gx, x * c * g),
+            sym(-y * y * s * g + 2 * y * c * gx + s * gxx, (c - x * y * s) * g + x * c * gx, -x * x * s * g),
+            "sin(x y) / (1 + x^2)");
+}
+
+TEST_P(HessianJetAt, ClassifiesEveryPart) {
+  EXPECT_TRUE(isfinite(F));
+  EXPECT_FALSE(isnan(F) || isinf(F));
+  J bad = F;
+  bad.h(1, 0) = std::nan("");
+  EXPECT_TRUE(isnan(bad));
+  EXPECT_FALSE(isfinite(bad));
+  bad = F;
+  bad.v(1) = INFINITY;
+  EXPECT_TRUE(isinf(bad));
+  EXPECT_FALSE(isfinite(bad) || isnan(bad));
+}
+
+INSTANTIATE_TEST_SUITE_P(TwoPoints, HessianJetAt, ::testing::Values(Vec(0.3, 0.4), Vec(-0.5, 0.6)));
+
+// A 3 x 3 SPD system A(z) s = b(z) in two variables, solved by Eigen's LLT on HessianJets,
+// against central differences of the double solve.
+template <typename T>
+Eigen::Matrix<T, 3, 1> solveSystem(const T& z0, const T& z1) {
+  using std::cos, std::exp, std::sin;  // for T = double
+  Eigen::Matrix<T, 3, 3> A;
+  A.setZero();
+  A(0, 0) = 4.0 + z0 * z0;
+  A(1, 1) = 3.0 + sin(z1);
+  A(2, 2) = 5.0 + z0 * z1;
+  A(0, 1) = A(1, 0) = 0.5 * z1;
+  A(1, 2) = A(2, 1) = cos(z0);
+  A(0, 2) = A(2, 0) = T(0.3);
+  Eigen::Matrix<T, 3, 1> b;
+  b << z0, z1 * z1, exp(z0 - z1);
+  return A.llt().solve(b);
+}
+
+TEST(HessianJet, LltSolveMatchesFiniteDifferencesOfTheDoubleSolve) {
+  const Vec z(0.7, -0.4);
+  const Eigen::Matrix<J, 3, 1> s = solveSystem(J(z(0), 0), J(z(1), 1));
+  const auto solve = [](const Vec& w) { return solveSystem(w(0), w(1)); };
+  const double e = 1e-4;
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_NEAR(s(r).a, solve(z)(r), 1e-14);
+    EXPECT_TRUE(s(r).h == s(r).h.transpose());
+    for (int i = 0; i < 2; ++i) {
+      const Vec di = e * Vec::Unit(i);
+      EXPECT_NEAR(s(r).v(i), (solve(z + di)(r) - solve(z - di)(r)) / (2 * e), 1e-7) << r << ", " << i;
+      for (int k = 0; k < 2; ++k) {
+        const Vec dk = e * Vec::Unit(k);
+        const double fd = (solve(z + di + dk)(r) - solve(z + di - dk)(r) - solve(z - di + dk)(r) +
+                           solve(z - di - dk)(r)) / (4 * e * e);
+        EXPECT_NEAR(s(r).h(i, k), fd, 1e-6) << r << ", " << i << ", " << k;
+      }
+    }
+  }
+}
+
+// The other decompositions compile and agree with LLT on an SPD matrix.
+TEST(HessianJet, LdltLuAndInverseAgreeWithLlt) {
+  Eigen::Matrix<J, 3, 3> A;
+  const J z0(0.7, 0), z1(-0.4, 1);
+  A << 4.0 + z0 * z0, 0.5 * z1, J(0.3), 0.5 * z1, 3.0 + sin(z1), cos(z0), J(0.3), cos(z0), 5.0 + z0 * z1;
+  Eigen::Matrix<J, 3, 1> b;
+  b << z0, z1 * z1, exp(z0 - z1);
+  const Eigen::Matrix<J, 3, 1> llt = A.llt().solve(b), ldlt = A.ldlt().solve(b),
+                               lu = A.partialPivLu().solve(b), inv = A.inverse() * b;
+  for (int r = 0; r < 3; ++r)
+    for (const Eigen::Matrix<J, 3, 1>* other : {&ldlt, &lu, &inv}) {
+      EXPECT_NEAR((*other)(r).a, llt(r).a, 1e-13);
+      EXPECT_LT(((*other)(r).v - llt(r).v).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT(((*other)(r).h - llt(r).h).cwiseAbs().maxCoeff(), 1e-11);
+    }
+}
+
+// The AutoDiff cost wrappers return the functor's jet Hessian, and the augmented problem's
+// padded costs put it in the x and u blocks of [x alpha | u].
+struct CurvedFinal {
+  static constexpr int kStates = 2;
+  template <typename T> T operator()(const T* x) const {
+    using std::sin;
+    return x[0] * x[0] * x[1] + sin(x[1]);
+  }
+};
+struct CurvedRunning {
+  static constexpr int kStates = 2, kInputs = 1;
+  template <typename T> T operator()(const T* x, const T* u) const { return x[0] * u[0] * u[0] + x[1]; }
+};
+
+TEST(HessianJet, CostWrappersAndTheirPaddingGiveTheHessian) {
+  TrajectoryProblem p = testing::minimumEnergy(1.0, 2.0);
+  p.final_cost = std::make_shared<AutoDiffFinalCost<CurvedFinal>>();
+  p.running_cost = std::make_shared<AutoDiffRunningCost<CurvedRunning>>();
+  const TrajectoryProblem aug = augmentProblem(p);  // one alpha: y = [q, v, m]
+  const double x[3] = {0.6, -0.3, 1.0}, u[1] = {0.8};
+  Eigen::MatrixXd hf(2, 2), hf_aug(3, 3), hl(3, 3), hl_aug(4, 4);
+  p.final_cost->hessian(x, hf);
+  aug.final_cost->hessian(x, hf_aug);
+  p.running_cost->hessian(x, u, hl);
+  aug.running_cost->hessian(x, u, hl_aug);
+  Eigen::Matrix2d ef;
+  ef << 2 * x[1], 2 * x[0], 2 * x[0], -std::sin(x[1]);
+  Eigen::Matrix3d el = Eigen::Matrix3d::Zero();  // [q, v, u]: l_qu = 2u, l_uu = 2q
+  el(0, 2) = el(2, 0) = 2 * u[0];
+  el(2, 2) = 2 * x[0];
+  EXPECT_LT((hf - ef).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((hl - el).cwiseAbs().maxCoeff(), 1e-14);
+  Eigen::Matrix3d ef_aug = Eigen::Matrix3d::Zero();
+  ef_aug.topLeftCorner(2, 2) = ef;
+  Eigen::Matrix4d el_aug = Eigen::Matrix4d::Zero();  // [q, v, m, u]
+  for (int i : {0, 1, 3})
+    for (int k : {0, 1, 3}) el_aug(i, k) = el(i == 3 ? 2 : i, k == 3 ? 2 : k);
+  EXPECT_LT((hf_aug - ef_aug).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((hl_aug - el_aug).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+}  // namespace
+}  // namespace coopt
