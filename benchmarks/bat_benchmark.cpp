@@ -1,6 +1,7 @@
-// Google Benchmark timings of the bat perching problem: one plant evaluation (double and
-// Jet Jacobian) and one evaluation of the 81-knot NLP's constraints, with and without
-// their Jacobian, in the shared and the augmented formulations. See README.md.
+// Google Benchmark timings of the bat perching problem: one plant evaluation (double, Jet
+// Jacobian and HessianJet weighted Hessian) and one evaluation of the 81-knot NLP's
+// constraints, with and without their Jacobian, in the shared and the augmented
+// formulations. See README.md.
 #include <array>
 #include <cmath>
 #include <vector>
@@ -52,6 +53,23 @@ void BM_BatDynamicsJacobian(benchmark::State& state) {
   if (!jacobian.allFinite()) state.SkipWithError("non-finite Jacobian");
 }
 BENCHMARK(BM_BatDynamicsJacobian);
+
+// The weighted Hessian sum_i w_i d^2 f_i / d[x; u; alpha]^2 (18 x 18) with every weight
+// non-zero, so that no row is skipped: the per-knot cost of an exact Lagrangian Hessian.
+void BM_BatDynamicsHessian(benchmark::State& state) {
+  const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
+  const coopt::Plant& plant = *problem.plant;
+  std::array<double, 12> weights{};
+  for (int i = 0; i < 12; ++i) weights[i] = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + 0.1 * i);
+  Eigen::MatrixXd hessian(plant.jacobianCols(), plant.jacobianCols());  // sized once
+  for (auto _ : state) {
+    plant.dynamicsHessian(kState.data(), kInput.data(), kAlpha.data(), weights.data(), hessian);
+    benchmark::DoNotOptimize(hessian.data());
+    benchmark::ClobberMemory();
+  }
+  if (!hessian.allFinite()) state.SkipWithError("non-finite Hessian");
+}
+BENCHMARK(BM_BatDynamicsHessian);
 
 // The problem's own initial guess with alpha = kAlpha, packed for nlp, and a second point
 // that differs from it in every entry by a relative 1e-9, so that alternating between the
