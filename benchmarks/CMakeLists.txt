@@ -10,3 +10,7 @@ target_include_directories(coopt_convergence_study PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(coopt_convergence_study PUBLIC coopt::runner PRIVATE coopt_warnings)
 add_executable(coopt_convergence convergence_benchmark.cpp)
 target_link_libraries(coopt_convergence PRIVATE coopt_convergence_study coopt::problems CLI11::CLI11 coopt_warnings)
+
+# Whole solves, repeated: iterations, medians, our share of the time, growth with K.
+add_executable(coopt_solve_benchmark solve_benchmark.cpp)
+target_link_libraries(coopt_solve_benchmark PRIVATE coopt::runner coopt::problems CLI11::CLI11 coopt_warnings)

@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("dir", plot_dir, "a directory written by coopt solve")->required();
   solve_cmd->add_option("--tol", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
   solve_cmd->add_option("--max-iter", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
-  solve_cmd->add_option("--hessian", a.ipopt.hessian_approximation, "Hessian approximation")
+  solve_cmd->add_option("--hessian", a.ipopt.hessian_approximation, "Hessian of the Lagrangian: auto (exact when available), exact, limited-memory")
       ->capture_default_str();
   solve_cmd->add_option("--print-level", a.ipopt.print_level, "Ipopt print_level 0..12")
       ->capture_default_str();

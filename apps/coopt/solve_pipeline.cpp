@@ -62,6 +62,8 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   r.gradient_evaluations = out.solver.gradient_evaluations;
   r.constraint_evaluations = out.solver.constraint_evaluations;
   r.jacobian_evaluations = out.solver.jacobian_evaluations;
+  r.hessian_evaluations = out.solver.hessian_evaluations;
+  r.hessian_approximation = out.solver.hessian;
   r.state_units = problem.state_units;
   r.input_units = problem.input_units;
   r.param_units = problem.param_units;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "coopt/augmented_problem.h"
 
@@ -53,6 +54,13 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem,
   interval_cost_row_.setZero(defect_->jacobianCols());
   final_grad_.setZero(nx_);
   buildJacobianPattern();
+  buildHessianPattern();
+  hess_block_.assign(numIntervals(), Eigen::MatrixXd::Zero(defect_->jacobianCols(), defect_->jacobianCols()));
+  node_weight_.assign(nodes_, Eigen::VectorXd::Zero(nx_));
+  node_cost_weight_.assign(nodes_, 0.0);
+  node_hessian_.setZero(plant_->jacobianCols(), plant_->jacobianCols());
+  cost_hessian_.setZero(stride(), stride());
+  final_hessian_.setZero(nx_, nx_);
 }
 
 double DesignCollocation::step(const double* z, int interval) const {
@@ -115,6 +123,31 @@ void DesignCollocation::buildJacobianPattern() {
   addBoundary(problem_.final, defect_rows_ + initial_rows_, knots_ - 1);
   if (num_steps_ > 1)
     for (int i = 0; i < num_steps_; ++i) add(num_cons_ - 1, stepOffset() + i);
+}
+
+void DesignCollocation::buildHessianPattern() {
+  // Interval i's block has the columns [its nodes | p | its step], ascending in z, so its
+  // lower triangle (r >= c) is also the lower triangle of the NLP's Hessian. Neighbours
+  // share a knot, p and (with equal steps) the step: each shared pair is one entry.
+  const int cols = defect_->jacobianCols(), w = s_ * stride();
+  std::unordered_map<long long, int> index;
+  hess_index_.assign(numIntervals(), {});
+  for (int i = 0; i < numIntervals(); ++i) {
+    const auto global = [&](int c) {
+      return c < w ? nodeOffset(firstNode(i)) + c : c < w + np_ ? paramOffset() + c - w : stepColumn(i);
+    };
+    hess_index_[i].reserve(cols * (cols + 1) / 2);
+    for (int r = 0; r < cols; ++r)
+      for (int c = 0; c <= r; ++c) {
+        const long long key = static_cast<long long>(global(r)) * num_vars_ + global(c);
+        const auto [it, added] = index.emplace(key, static_cast<int>(hess_rows_.size()));
+        if (added) {
+          hess_rows_.push_back(global(r));
+          hess_cols_.push_back(global(c));
+        }
+        hess_index_[i].push_back(it->second);
+      }
+  }
 }
 
 bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
@@ -230,6 +263,78 @@ bool DesignCollocation::jacobianValues(const double* z, double* values) {
   if (num_steps_ > 1)
     for (int i = 0; i < num_steps_; ++i) *out++ = 1.0;
   return true;
+}
+
+void DesignCollocation::addTrapezoidCostHessian(int i, double sigma, double h,
+                                                Eigen::Ref<Eigen::MatrixXd> block) {
+  // sigma h/2 (l_first + l_last) (3.10): l's Hessian at both knots, h times their gradients.
+  const int first = firstNode(i), last = first + s_ - 1, ch = defect_->jacobianCols() - 1;
+  for (const auto& [node, col] : {std::pair{first, 0}, std::pair{last, (s_ - 1) * stride()}}) {
+    node_cost_weight_[node] += 0.5 * sigma * h;
+    block.row(ch).segment(col, stride()) += (0.5 * sigma) * node_cost_grad_[node].transpose();
+    block.col(ch).segment(col, stride()) += (0.5 * sigma) * node_cost_grad_[node];
+  }
+}
+
+void DesignCollocation::addNodeHessian(const double* z, int n) {
+  // Node n joins the block of the interval it starts (the last knot: the last interval's).
+  const int i = std::min(n / (s_ - 1), numIntervals() - 1);
+  const int at = (n - firstNode(i)) * stride(), w = s_ * stride(), sx = stride();
+  Eigen::MatrixXd& block = hess_block_[i];
+  const double* x = z + nodeOffset(n);
+  if (!node_weight_[n].isZero(0.0)) {
+    plant_->dynamicsHessian(x, x + nx_, params(z), node_weight_[n].data(), node_hessian_);
+    block.block(at, at, sx, sx) += node_hessian_.topLeftCorner(sx, sx);
+    block.block(w, at, np_, sx) += node_hessian_.bottomLeftCorner(np_, sx);
+    block.block(at, w, sx, np_) += node_hessian_.topRightCorner(sx, np_);
+    block.block(w, w, np_, np_) += node_hessian_.bottomRightCorner(np_, np_);
+  }
+  if (node_cost_weight_[n] != 0.0) {
+    problem_.running_cost->hessian(x, x + nx_, cost_hessian_);
+    block.block(at, at, sx, sx) += node_cost_weight_[n] * cost_hessian_;
+  }
+}
+
+bool DesignCollocation::hessianValues(const double* z, double sigma, const double* lambda, double* values) {
+  if (!updateNodes(z, true)) return false;
+  const double* p = params(z);
+  const int rows = defect_->rows();
+  for (int n = 0; n < nodes_; ++n) {
+    node_weight_[n].setZero();
+    node_cost_weight_[n] = 0.0;
+  }
+  // Each interval's own terms; the node terms' weights are gathered on the way.
+  for (int i = 0; i < numIntervals(); ++i) {
+    const int first = firstNode(i);
+    const double h = step(z, i);
+    Eigen::MatrixXd& block = hess_block_[i];
+    block.setZero();
+    if (!defect_->addDefectHessian(z + nodeOffset(first), p, h, &node_[first], lambda + i * rows, block,
+                                   &node_weight_[first]))
+      return false;
+    if (!problem_.running_cost || sigma == 0.0) continue;
+    if (options_.quadrature == CostQuadrature::kCollocation)
+      defect_->addRunningCostHessian(*problem_.running_cost, z + nodeOffset(first), h, &node_[first],
+                                     &node_cost_grad_[first], sigma, block, &node_weight_[first],
+                                     &node_cost_weight_[first]);
+    else
+      addTrapezoidCostHessian(i, sigma, h, block);
+  }
+  for (int n = 0; n < nodes_; ++n) addNodeHessian(z, n);
+  if (problem_.final_cost && sigma != 0.0) {
+    problem_.final_cost->hessian(z + knotOffset(knots_ - 1), final_hessian_);
+    const int at = (s_ - 1) * stride();
+    hess_block_.back().block(at, at, nx_, nx_) += sigma * final_hessian_;
+  }
+  // The lower triangles, summed where neighbours share an entry.
+  std::fill(values, values + hess_rows_.size(), 0.0);
+  for (int i = 0; i < numIntervals(); ++i) {
+    const Eigen::MatrixXd& block = hess_block_[i];
+    const int* index = hess_index_[i].data();
+    for (int r = 0; r < block.rows(); ++r)
+      for (int c = 0; c <= r; ++c) values[*index++] += block(r, c);
+  }
+  return std::all_of(values, values + hess_rows_.size(), [](double v) { return std::isfinite(v); });
 }
 
 double DesignCollocation::maxDefect(const double* z) {

@@ -12,6 +12,94 @@ HermiteSimpsonDefect::HermiteSimpsonDefect(const Plant& plant)
   mid_.resize(plant);
   dc_.setZero(nx_, jacobianCols());
   dcdot_.setZero(nx_, jacobianCols());
+  const int m = nx_ + nu_ + np_;
+  jm_.setZero(m, jacobianCols());
+  hm_.setZero(m, m);
+  lhess_.setZero(nx_ + nu_, nx_ + nu_);
+  chain_.setZero(jacobianCols(), m);
+  nu_w_.setZero(nx_);
+  cross_.setZero(jacobianCols());
+}
+
+void HermiteSimpsonDefect::formMidpointArgumentJacobian() {
+  const int s = nx_ + nu_;
+  jm_.setZero();
+  jm_.topRows(nx_) = dc_;
+  for (int i = 0; i < nu_; ++i) jm_(nx_ + i, nx_ + i) = jm_(nx_ + i, s + nx_ + i) = 0.5;
+  for (int i = 0; i < np_; ++i) jm_(s + i, 2 * s + i) = 1.0;
+}
+
+void HermiteSimpsonDefect::addStateCurvature(const Eigen::VectorXd& nu, double h, const NodeDynamics* f,
+                                             Eigen::Ref<Eigen::MatrixXd> block,
+                                             Eigen::VectorXd* node_weights) {
+  const int s = nx_ + nu_, cp = 2 * s, ch = jacobianCols() - 1;
+  node_weights[0] += (h / 8.0) * nu;
+  node_weights[1] -= (h / 8.0) * nu;
+  // d2 c / dh dw = (df0/dw - df1/dw) / 8; c is linear in h, so d2 c / dh2 = 0.
+  cross_.setZero();
+  cross_.segment(0, s).noalias() = (nu.transpose() * f[0].jacobian.leftCols(s)) / 8.0;
+  cross_.segment(s, s).noalias() = -(nu.transpose() * f[1].jacobian.leftCols(s)) / 8.0;
+  cross_.segment(cp, np_).noalias() =
+      (nu.transpose() * (f[0].jacobian.rightCols(np_) - f[1].jacobian.rightCols(np_))) / 8.0;
+  block.row(ch) += cross_;
+  block.col(ch) += cross_.transpose();
+}
+
+bool HermiteSimpsonDefect::addDefectHessian(const double* w, const double* p, double h,
+                                            const NodeDynamics* f, const double* lambda,
+                                            Eigen::Ref<Eigen::MatrixXd> block,
+                                            Eigen::VectorXd* node_weights) {
+  midpoint(w, h, f, true);
+  plant_.dynamicsJacobian(c_.data(), um_.data(), p, mid_.f.data(), mid_.jacobian);
+  plant_.dynamicsHessian(c_.data(), um_.data(), p, lambda, hm_);
+  if (!mid_.jacobian.allFinite() || !hm_.allFinite()) return false;
+  const Eigen::Map<const Eigen::VectorXd> lam(lambda, nx_);
+  // lambda^T f(m(w)): J_m^T (lambda^T f'') J_m, plus (f_c^T lambda)^T c''.
+  formMidpointArgumentJacobian();
+  chain_.noalias() = jm_.transpose() * hm_;
+  block.noalias() += chain_ * jm_;
+  nu_w_.noalias() = mid_.jacobian.leftCols(nx_).transpose() * lam;
+  addStateCurvature(nu_w_, h, f, block, node_weights);
+  // -lambda^T cdot (3.8): +lambda/4 on both knots' f, and -(3/2h) lambda^T (x1 - x0) in h.
+  const int s = nx_ + nu_, ch = jacobianCols() - 1;
+  node_weights[0] += 0.25 * lam;
+  node_weights[1] += 0.25 * lam;
+  const Eigen::Map<const Eigen::VectorXd> X0(w, nx_), X1(w + s, nx_);
+  block(ch, ch) -= 3.0 * lam.dot(X1 - X0) / (h * h * h);
+  block.row(ch).segment(s, nx_) += (1.5 / (h * h)) * lam.transpose();
+  block.col(ch).segment(s, nx_) += (1.5 / (h * h)) * lam;
+  block.row(ch).head(nx_) -= (1.5 / (h * h)) * lam.transpose();
+  block.col(ch).head(nx_) -= (1.5 / (h * h)) * lam;
+  return true;
+}
+
+void HermiteSimpsonDefect::addRunningCostHessian(const RunningCost& l, const double* w, double h,
+                                                 const NodeDynamics* f,
+                                                 const Eigen::VectorXd* node_cost_grad, double sigma,
+                                                 Eigen::Ref<Eigen::MatrixXd> block,
+                                                 Eigen::VectorXd* node_weights,
+                                                 double* node_cost_weights) {
+  const int s = nx_ + nu_, ch = jacobianCols() - 1;
+  // sigma h/6 (l_0 + l_1): the knots' own l Hessians and their h cross terms.
+  for (int j = 0; j < 2; ++j) {
+    node_cost_weights[j] += sigma * h / 6.0;
+    block.row(ch).segment(j * s, s) += (sigma / 6.0) * node_cost_grad[j].transpose();
+    block.col(ch).segment(j * s, s) += (sigma / 6.0) * node_cost_grad[j];
+  }
+  // sigma (4h/6) l(c, u_mid), chained like the defect's midpoint term.
+  midpoint(w, h, f, true);
+  formMidpointArgumentJacobian();
+  l.gradient(c_.data(), um_.data(), cost_grad_);
+  l.hessian(c_.data(), um_.data(), lhess_);
+  const double k = sigma * 4.0 * h / 6.0;
+  const auto jmc = jm_.topRows(s);
+  block.noalias() += k * (jmc.transpose() * lhess_ * jmc);
+  nu_w_ = k * cost_grad_.head(nx_);
+  addStateCurvature(nu_w_, h, f, block, node_weights);
+  // d/dh of the factor 4h/6: (4 sigma/6) dl/d[w p h], once in the row and once in the column.
+  cross_.noalias() = (sigma * 4.0 / 6.0) * (cost_grad_.transpose() * jmc);
+  block.row(ch) += cross_;
+  block.col(ch) += cross_.transpose();
 }
 
 void HermiteSimpsonDefect::midpoint(const double* w, double h, const NodeDynamics* f,

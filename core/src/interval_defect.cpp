@@ -36,6 +36,19 @@ double IntervalDefect::runningCost(const RunningCost& /*l*/, const double* /*w*/
   return h * mean;
 }
 
+void IntervalDefect::addRunningCostHessian(const RunningCost& /*l*/, const double* /*w*/, double h,
+                                           const NodeDynamics* /*f*/, const Eigen::VectorXd* node_cost_grad,
+                                           double sigma, Eigen::Ref<Eigen::MatrixXd> block,
+                                           Eigen::VectorXd* /*node_weights*/, double* node_cost_weights) {
+  // sigma h sum_j b_j l_j: l's Hessian at each node, and h times each node's gradient.
+  const int stride = nx_ + nu_, ch = jacobianCols() - 1;
+  for (int j = 0; j < numNodes(); ++j) {
+    node_cost_weights[j] += sigma * h * weights_(j);
+    block.row(ch).segment(j * stride, stride) += (sigma * weights_(j)) * node_cost_grad[j].transpose();
+    block.col(ch).segment(j * stride, stride) += (sigma * weights_(j)) * node_cost_grad[j];
+  }
+}
+
 std::unique_ptr<IntervalDefect> makeIntervalDefect(Transcription transcription, const Plant& plant) {
   switch (transcription) {
     case Transcription::kHermiteSimpson: return std::make_unique<HermiteSimpsonDefect>(plant);

@@ -84,6 +84,25 @@ bool LobattoDefect::evaluate(const double* w, const double* /*p*/, double h, con
   return g.allFinite() && J.allFinite();
 }
 
+bool LobattoDefect::addDefectHessian(const double* w, const double* /*p*/, double h,
+                                     const NodeDynamics* /*f*/, const double* lambda,
+                                     Eigen::Ref<Eigen::MatrixXd> block, Eigen::VectorXd* node_weights) {
+  const int s = numNodes(), stride = nx_ + nu_, ch = jacobianCols() - 1;
+  const Eigen::Map<const Eigen::VectorXd> x0(w, nx_);
+  for (int j = 1; j < s; ++j) {
+    const Eigen::Map<const Eigen::VectorXd> lj(lambda + (j - 1) * nx_, nx_);
+    for (int k = 0; k < s; ++k) node_weights[k] -= A_(j, k) * lj;
+    // lambda_j^T (x_j - x_0) / h: d2/dh2 = 2 lambda_j^T (x_j - x_0) / h^3, d2/dh dx_j = -lambda_j / h^2.
+    const Eigen::Map<const Eigen::VectorXd> xj(w + j * stride, nx_);
+    block(ch, ch) += 2.0 * lj.dot(xj - x0) / (h * h * h);
+    block.row(ch).segment(j * stride, nx_) -= lj.transpose() / (h * h);
+    block.col(ch).segment(j * stride, nx_) -= lj / (h * h);
+    block.row(ch).head(nx_) += lj.transpose() / (h * h);
+    block.col(ch).head(nx_) += lj / (h * h);
+  }
+  return true;
+}
+
 void LobattoDefect::interpolate(const double* w, double h, const NodeDynamics* f, double tau,
                                 Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xdot,
                                 Eigen::Ref<Eigen::VectorXd> u) const {

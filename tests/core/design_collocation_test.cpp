@@ -33,6 +33,7 @@ TEST_P(CollocationJacobianTest, MatchesCentralDifferences) {
     const Eigen::VectorXd z = testing::randomPointWithin(nlp, seed);
     testing::expectJacobianMatchesFiniteDifferences(nlp, z, "seed " + std::to_string(seed));
     testing::expectGradientMatchesFiniteDifferences(nlp, z, "seed " + std::to_string(seed));
+    testing::expectHessianMatchesFiniteDifferences(nlp, z, seed, "seed " + std::to_string(seed));
   }
 }
 
@@ -61,19 +62,55 @@ TEST(DesignCollocation, InputCostGradientForEveryTranscription) {
   problem.max_step = 0.5;
   for (const std::string& name : transcriptionNames())
   for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented})
-    for (TimeSteps s : {TimeSteps::kEqual, TimeSteps::kFree}) {
-      CollocationOptions options;
-      options.knots = 4;
-      options.formulation = f;
-      options.time_steps = s;
-      options.quadrature = CostQuadrature::kCollocation;
-      options.transcription = parseTranscription(name);
-      DesignCollocation nlp(problem, options);
-      const std::string what = name + " " + toString(f) + " " + toString(s);
-      const Eigen::VectorXd z = testing::randomPointWithin(nlp, 7);
-      testing::expectGradientMatchesFiniteDifferences(nlp, z, what);
-      testing::expectJacobianMatchesFiniteDifferences(nlp, z, what);
-    }
+    for (TimeSteps s : {TimeSteps::kEqual, TimeSteps::kFree})
+      for (CostQuadrature q : {CostQuadrature::kCollocation, CostQuadrature::kTrapezoid}) {
+        CollocationOptions options;
+        options.knots = 4;
+        options.formulation = f;
+        options.time_steps = s;
+        options.quadrature = q;
+        options.transcription = parseTranscription(name);
+        DesignCollocation nlp(problem, options);
+        const std::string what = name + " " + toString(f) + " " + toString(s) + " " + toString(q);
+        const Eigen::VectorXd z = testing::randomPointWithin(nlp, 7);
+        testing::expectGradientMatchesFiniteDifferences(nlp, z, what);
+        testing::expectJacobianMatchesFiniteDifferences(nlp, z, what);
+        testing::expectHessianMatchesFiniteDifferences(nlp, z, 8, what);
+      }
+}
+
+// A nonlinear final cost (no problem has one yet) and a running cost of the state: the
+// Hessian's final-knot block and the cost's chain through the states.
+struct CubicFinalCost {
+  static constexpr int kStates = 2;
+  template <typename T>
+  T operator()(const T* x) const { return x[0] * x[0] * x[0] + x[0] * x[1] * x[1]; }
+};
+struct StateInputCost {
+  static constexpr int kStates = 2, kInputs = 1;
+  template <typename T>
+  T operator()(const T* x, const T* u) const { return sin(x[0]) * u[0] * u[0] + x[1] * x[1] * x[0]; }
+};
+
+TEST(DesignCollocation, HessianOfFinalAndStateCosts) {
+  TrajectoryProblem problem = testing::restToRest(0.7);
+  problem.param_bounds.upper(0) = 3.0;
+  problem.final_cost = std::make_shared<AutoDiffFinalCost<CubicFinalCost>>();
+  problem.running_cost = std::make_shared<AutoDiffRunningCost<StateInputCost>>();
+  for (const std::string& name : transcriptionNames())
+    for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented})
+      for (CostQuadrature q : {CostQuadrature::kCollocation, CostQuadrature::kTrapezoid}) {
+        CollocationOptions options;
+        options.knots = 3;
+        options.formulation = f;
+        options.quadrature = q;
+        options.transcription = parseTranscription(name);
+        DesignCollocation nlp(problem, options);
+        const std::string what = name + " " + toString(f) + " " + toString(q);
+        const Eigen::VectorXd z = testing::randomPointWithin(nlp, 9);
+        testing::expectGradientMatchesFiniteDifferences(nlp, z, what);
+        testing::expectHessianMatchesFiniteDifferences(nlp, z, 10, what);
+      }
 }
 
 // Each node's Jet Jacobian once per point, shared by the intervals that touch it: 7 knots,

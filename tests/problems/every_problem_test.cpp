@@ -164,7 +164,8 @@ TEST_P(EveryProblem, PlantHessianMatchesFiniteDifferences) {
 }
 
 // Every transcription in both formulations, with the transcription's own cost quadrature,
-// at the guess and at a random point: constraint Jacobian and objective gradient.
+// at the guess and at a random point: constraint Jacobian, objective gradient and the
+// Hessian of the Lagrangian.
 TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) {
   for (const std::string& t : transcriptionNames())
     for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented}) {
@@ -179,6 +180,8 @@ TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) 
       const Eigen::VectorXd z = testing::randomPointWithin(nlp, 5);
       testing::expectJacobianMatchesFiniteDifferences(nlp, z, what + " random");
       testing::expectGradientMatchesFiniteDifferences(nlp, z, what + " random");
+      testing::expectHessianMatchesFiniteDifferences(nlp, nlp.initialPoint(), 3, what + " at the guess");
+      testing::expectHessianMatchesFiniteDifferences(nlp, z, 4, what + " random");
     }
 }
 

@@ -12,7 +12,7 @@ namespace {
 // minimize (z0 - 1)^2 + (z1 - 2)^2 subject to z0 + z1 = rhs: the optimum is
 // z = (1, 2) - (3 - rhs)/2 (1, 1). A second copy of the row with another rhs makes it
 // infeasible; poison makes every evaluation non-finite.
-class Projection final : public Nlp {
+class Projection : public Nlp {
  public:
   explicit Projection(double rhs, double second_rhs = std::nan(""), bool poison = false)
       : rhs_(rhs), second_(second_rhs), poison_(poison) {}
@@ -54,6 +54,45 @@ class Projection final : public Nlp {
   std::vector<int> rows_[2] = {{0, 0}, {0, 0, 1, 1}};
   std::vector<int> cols_[2] = {{0, 1}, {0, 1, 0, 1}};
 };
+
+// The same with its exact Hessian of the Lagrangian, 2 I (the constraints are linear).
+class ProjectionWithHessian final : public Projection {
+ public:
+  using Projection::Projection;
+  bool hasHessian() const override { return true; }
+  const std::vector<int>& hessianRows() const override { return diagonal_; }
+  const std::vector<int>& hessianCols() const override { return diagonal_; }
+  bool hessianValues(const double*, double sigma, const double*, double* v) override {
+    v[0] = v[1] = 2.0 * sigma;
+    return true;
+  }
+
+ private:
+  std::vector<int> diagonal_ = {0, 1};
+};
+
+TEST(IpoptSolver, UsesTheExactHessianInOneNewtonStep) {
+  ProjectionWithHessian nlp(1.0);
+  IpoptOptions o;
+  o.hessian_approximation = "exact";
+  const SolverResult r = IpoptSolver(o).solve(nlp);
+  ASSERT_TRUE(isSuccess(r.status)) << r.message;
+  EXPECT_NEAR(r.z(0), 0.0, 1e-7);
+  EXPECT_NEAR(r.z(1), 1.0, 1e-7);
+  EXPECT_GT(r.hessian_evaluations, 0);
+  EXPECT_EQ(r.hessian, "exact");
+  // A quadratic with linear constraints: Newton's step is exact, so only the barrier's
+  // iterations remain; L-BFGS needs more.
+  o.hessian_approximation = "limited-memory";
+  const SolverResult bfgs = IpoptSolver(o).solve(nlp);
+  EXPECT_EQ(bfgs.hessian_evaluations, 0);
+  EXPECT_EQ(bfgs.hessian, "limited-memory");
+  // auto: exact when the NLP has one, else limited-memory.
+  EXPECT_EQ(IpoptSolver().solve(nlp).hessian, "exact");
+  Projection plain(1.0);
+  EXPECT_EQ(IpoptSolver().solve(plain).hessian, "limited-memory");
+  EXPECT_LE(r.iterations, bfgs.iterations);
+}
 
 TEST(IpoptSolver, SolvesAProjection) {
   Projection nlp(1.0);
@@ -106,8 +145,14 @@ TEST(IpoptOptions, ValidationNamesTheField) {
   o.tolerance = 0.0;
   EXPECT_THROW(IpoptSolver{o}, std::invalid_argument);
   o = IpoptOptions{};
-  o.hessian_approximation = "exact";  // not available until the exact Hessian lands
+  o.hessian_approximation = "newton";
   EXPECT_THROW(IpoptSolver{o}, std::invalid_argument);
+  o = IpoptOptions{};
+  o.hessian_approximation = "exact";  // valid, but the NLP must have a Hessian
+  Projection no_hessian(1.0);
+  const SolverResult r = IpoptSolver{o}.solve(no_hessian);
+  EXPECT_EQ(r.status, SolverStatus::kInvalidOption);
+  EXPECT_NE(r.message.find("has none"), std::string::npos) << r.message;
   o = IpoptOptions{};
   o.max_iterations = -1;
   EXPECT_THROW(IpoptSolver{o}, std::invalid_argument);

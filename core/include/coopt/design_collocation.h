@@ -63,6 +63,14 @@ class DesignCollocation final : public Nlp {
   bool constraints(const double* z, double* values) override;
   bool jacobianValues(const double* z, double* values) override;
 
+  /// The exact Hessian of the Lagrangian: per interval, a dense lower triangle over its
+  /// nodes, p and its step (the pattern is fixed at construction); the plant's weighted
+  /// Hessian is evaluated once per node, with the weights of every term that touches it.
+  bool hasHessian() const override { return true; }
+  const std::vector<int>& hessianRows() const override { return hess_rows_; }
+  const std::vector<int>& hessianCols() const override { return hess_cols_; }
+  bool hessianValues(const double* z, double sigma, const double* lambda, double* values) override;
+
   /// z packed from a trajectory with a row per node (times are read only at the knots: t_f
   /// and, with free steps, the step lengths).
   Eigen::VectorXd pack(const Trajectory& trajectory) const;
@@ -106,6 +114,11 @@ class DesignCollocation final : public Nlp {
   bool updateNodes(const double* z, bool with_jacobian);
   double intervalCost(const double* z, int interval, Eigen::RowVectorXd* gradient);
   void buildJacobianPattern();
+  void buildHessianPattern();
+  // The trapezoid cost quadrature's second derivatives (CostQuadrature::kTrapezoid).
+  void addTrapezoidCostHessian(int interval, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block);
+  // Adds node n's f and l Hessians, with the weights gathered, to its interval's block.
+  void addNodeHessian(const double* z, int n);
 
   TrajectoryProblem problem_;  // in transcribed (possibly augmented) terms
   TrajectoryProblem original_;
@@ -115,6 +128,8 @@ class DesignCollocation final : public Nlp {
   int knots_, s_, nodes_, nx_, nu_, np_, base_nx_, num_steps_, num_vars_, num_cons_;
   int defect_rows_, initial_rows_, final_rows_;
   std::vector<int> jac_rows_, jac_cols_;
+  std::vector<int> hess_rows_, hess_cols_;
+  std::vector<std::vector<int>> hess_index_;  // per interval: its lower triangle's entries
 
   // Workspace, reused across evaluations.
   std::vector<NodeDynamics> node_;
@@ -123,6 +138,10 @@ class DesignCollocation final : public Nlp {
   Eigen::MatrixXd interval_jacobian_;
   Eigen::VectorXd interval_defect_, final_grad_;
   Eigen::RowVectorXd interval_cost_row_;  // d(interval cost)/d[w p h]
+  std::vector<Eigen::MatrixXd> hess_block_;     // per interval, over [w p h]
+  std::vector<Eigen::VectorXd> node_weight_;    // weights of each node's f Hessian
+  std::vector<double> node_cost_weight_;        // weight of each node's l Hessian
+  Eigen::MatrixXd node_hessian_, cost_hessian_, final_hessian_;
   Eigen::VectorXd warm_start_;  // empty: start from the problem's guess
   std::vector<double> cached_z_;
   bool cached_values_ = false, cached_jacobians_ = false, nodes_finite_ = false;

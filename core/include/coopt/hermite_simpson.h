@@ -30,6 +30,17 @@ class HermiteSimpsonDefect final : public IntervalDefect {
                      const double* node_cost, const Eigen::VectorXd* node_cost_grad,
                      Eigen::RowVectorXd* gradient) override;
 
+  /// lambda^T (3.9): the midpoint's f Hessian chained through d[c; u_mid; p]/d[w p h], the
+  /// curvature of c (3.7) through the knots' f, and that of cdot (3.8) in h.
+  bool addDefectHessian(const double* w, const double* p, double h, const NodeDynamics* f,
+                        const double* lambda, Eigen::Ref<Eigen::MatrixXd> block,
+                        Eigen::VectorXd* node_weights) override;
+  /// sigma times Simpson's rule: l's Hessian at (c, u_mid) chained like the defect's.
+  void addRunningCostHessian(const RunningCost& l, const double* w, double h, const NodeDynamics* f,
+                             const Eigen::VectorXd* node_cost_grad, double sigma,
+                             Eigen::Ref<Eigen::MatrixXd> block, Eigen::VectorXd* node_weights,
+                             double* node_cost_weights) override;
+
   /// The midpoint state c and input (3.7) without calling the plant; with_jacobian also
   /// forms dc/d[x0 u0 x1 u1 p h]. evaluate() calls this first.
   void midpoint(const double* w, double h, const NodeDynamics* f, bool with_jacobian);
@@ -38,10 +49,20 @@ class HermiteSimpsonDefect final : public IntervalDefect {
   const Eigen::MatrixXd& midpointStateJacobian() const { return dc_; }
 
  private:
+  // dm/d[w p h] for the midpoint's arguments m = [c; u_mid; p], from dc_.
+  void formMidpointArgumentJacobian();
+  // nu^T c's second derivatives beyond the knots' f Hessians: (h/8) nu on knot 0's f,
+  // -(h/8) nu on knot 1's, and the h cross terms (f0' - f1')/8 of (3.7).
+  void addStateCurvature(const Eigen::VectorXd& nu, double h, const NodeDynamics* f,
+                         Eigen::Ref<Eigen::MatrixXd> block, Eigen::VectorXd* node_weights);
+
   const Plant& plant_;
   Eigen::VectorXd c_, um_, cdot_, cost_grad_;
   NodeDynamics mid_;
   Eigen::MatrixXd dc_, dcdot_;
+  Eigen::MatrixXd jm_, hm_, lhess_, chain_;  // second-derivative workspace
+  Eigen::VectorXd nu_w_;
+  Eigen::RowVectorXd cross_;
 };
 
 }  // namespace coopt

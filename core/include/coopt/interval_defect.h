@@ -8,6 +8,9 @@
 // x_{s-1} u_{s-1}], the plant already evaluated at each node (each node once, shared by
 // the intervals that touch it). Interval Jacobians have the columns [w | p | h] and are the
 // chain rule through those node Jacobians: nothing here differentiates physics by hand.
+// Second derivatives come the same way: each interval adds what its formulas contribute
+// and names the weight each node's f Hessian takes, and DesignCollocation evaluates every
+// node's weighted Hessian (Plant::dynamicsHessian) once for all the terms that touch it.
 //
 // Pitfalls:
 //  1. An IntervalDefect owns workspace: one per DesignCollocation, not shared across threads.
@@ -61,6 +64,22 @@ class IntervalDefect {
   virtual double runningCost(const RunningCost& l, const double* w, double h, const NodeDynamics* f,
                              const double* node_cost, const Eigen::VectorXd* node_cost_grad,
                              Eigen::RowVectorXd* gradient);
+
+  /// Second derivatives of lambda^T g (lambda: rows() weights) with respect to [w p h],
+  /// except those through f's own second derivatives at the nodes, added to `block`
+  /// (jacobianCols() square, symmetric). The weights of those node terms, sum_i omega_i
+  /// d^2 f_i at node j, are added to node_weights[j] (nx each). f must carry Jacobians.
+  /// Returns false if any dynamics it evaluates are not finite.
+  virtual bool addDefectHessian(const double* w, const double* p, double h, const NodeDynamics* f,
+                                const double* lambda, Eigen::Ref<Eigen::MatrixXd> block,
+                                Eigen::VectorXd* node_weights) = 0;
+
+  /// The same for sigma * runningCost(): also the weight of l's Hessian at node j is added
+  /// to node_cost_weights[j]. This default is that of the node quadrature.
+  virtual void addRunningCostHessian(const RunningCost& l, const double* w, double h,
+                                     const NodeDynamics* f, const Eigen::VectorXd* node_cost_grad,
+                                     double sigma, Eigen::Ref<Eigen::MatrixXd> block,
+                                     Eigen::VectorXd* node_weights, double* node_cost_weights);
 
   /// Weights b_j of the node quadrature on [0, 1] (they sum to 1).
   const Eigen::VectorXd& quadratureWeights() const { return weights_; }

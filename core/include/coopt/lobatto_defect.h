@@ -26,6 +26,11 @@ class LobattoDefect final : public IntervalDefect {
   void interpolate(const double* w, double h, const NodeDynamics* f, double tau,
                    Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xdot,
                    Eigen::Ref<Eigen::VectorXd> u) const override;
+  /// g is linear in each f_k: node k's f Hessian takes -sum_j A_jk lambda_j; the rest is
+  /// the (x_j - x_0)/h term's curvature in h.
+  bool addDefectHessian(const double* w, const double* p, double h, const NodeDynamics* f,
+                        const double* lambda, Eigen::Ref<Eigen::MatrixXd> block,
+                        Eigen::VectorXd* node_weights) override;
 
   /// A_jk of the integral form (row 0 is zero, the last row is the quadrature weights).
   const Eigen::MatrixXd& integrationMatrix() const { return A_; }

@@ -1,7 +1,8 @@
 // coopt/nlp.h: a smooth nonlinear program
 //   minimize F(z)  subject to  z_l <= z <= z_u,  g_l <= G(z) <= g_u,
-// with a sparse constraint Jacobian whose pattern is fixed. The solver adapters see only
-// this interface: they know no physics and no collocation.
+// with a sparse constraint Jacobian whose pattern is fixed and, optionally, the exact Hessian
+// of the Lagrangian L = sigma F(z) + lambda^T G(z) with a fixed pattern too. The solver
+// adapters see only this interface: they know no physics and no collocation.
 #pragma once
 
 #include <vector>
@@ -30,6 +31,21 @@ class Nlp {
   virtual bool objectiveGradient(const double* z, double* gradient) = 0;
   virtual bool constraints(const double* z, double* values) = 0;
   virtual bool jacobianValues(const double* z, double* values) = 0;
+
+  /// Whether hessianValues() is available; without it a solver approximates the Hessian.
+  virtual bool hasHessian() const { return false; }
+  /// Row and column (row >= col: the lower triangle) of each non-zero of the Hessian of
+  /// the Lagrangian, each pair once; the order of hessianValues().
+  virtual const std::vector<int>& hessianRows() const { return no_entries_; }
+  virtual const std::vector<int>& hessianCols() const { return no_entries_; }
+  /// sigma * d^2 F/dz^2 + sum_r lambda[r] * d^2 G_r/dz^2 at z (lambda: numConstraints()).
+  virtual bool hessianValues(const double* /*z*/, double /*sigma*/, const double* /*lambda*/,
+                             double* /*values*/) {
+    return false;
+  }
+
+ private:
+  std::vector<int> no_entries_;
 };
 
 }  // namespace coopt

@@ -39,7 +39,8 @@ struct SolutionRecord {
   int iterations = 0;
   double wall_time = 0.0;
   long objective_evaluations = 0, gradient_evaluations = 0;
-  long constraint_evaluations = 0, jacobian_evaluations = 0;
+  long constraint_evaluations = 0, jacobian_evaluations = 0, hessian_evaluations = 0;
+  std::string hessian_approximation;  ///< "exact" or "limited-memory"
   double max_defect = 0.0;       ///< largest |defect| at the returned point
   ResidualErrors residual;       ///< the per-interval error estimate (coopt/residual_error.h)
   VerificationReport verification;

@@ -12,9 +12,10 @@ void validate(const IpoptOptions& o) {
   if (o.max_iterations < 0)
     throw std::invalid_argument("ipopt max_iterations must be >= 0 (got " +
                                 std::to_string(o.max_iterations) + ")");
-  if (o.hessian_approximation != "limited-memory")
+  if (o.hessian_approximation != "auto" && o.hessian_approximation != "exact" &&
+      o.hessian_approximation != "limited-memory")
     throw std::invalid_argument("hessian approximation '" + o.hessian_approximation +
-                                "' is not available (only limited-memory so far)");
+                                "' is not one of: auto, exact, limited-memory");
   if (o.print_level < 0 || o.print_level > 12)
     throw std::invalid_argument("ipopt print_level must be in 0..12 (got " +
                                 std::to_string(o.print_level) + ")");

@@ -71,7 +71,15 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
   app->Options()->SetNumericValue("tol", options_.tolerance);
   app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
   app->Options()->SetStringValue("honor_original_bounds", options_.honor_original_bounds ? "yes" : "no");
-  app->Options()->SetStringValue("hessian_approximation", options_.hessian_approximation);
+  const bool exact = options_.hessian_approximation == "exact" ||
+                     (options_.hessian_approximation == "auto" && nlp.hasHessian());
+  result.hessian = exact ? "exact" : "limited-memory";
+  if (exact && !nlp.hasHessian()) {
+    result.status = SolverStatus::kInvalidOption;
+    result.message = "hessian approximation 'exact' needs an NLP with a Hessian; this one has none";
+    return result;
+  }
+  app->Options()->SetStringValue("hessian_approximation", result.hessian);
   for (const auto& [name, value] : options_.raw) {
     const std::string error = setRawOption(*app, name, value);
     if (!error.empty()) {
@@ -86,7 +94,7 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
     return result;
   }
 
-  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp);
+  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, exact);
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -100,6 +108,8 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
   result.gradient_evaluations = adapter->gradientEvaluations();
   result.constraint_evaluations = adapter->constraintEvaluations();
   result.jacobian_evaluations = adapter->jacobianEvaluations();
+  result.hessian_evaluations = adapter->hessianEvaluations();
+  result.evaluation_time = adapter->evaluationSeconds();
   return result;
 }
 

@@ -1,6 +1,7 @@
 #include "nlp_adapter.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 
@@ -25,6 +26,20 @@ bool guarded(Fn&& fn) {
   }
 }
 
+// Adds the time of its scope to a total: what the model's evaluations cost, apart from
+// Ipopt's own work.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace
 
 bool NlpAdapter::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -32,7 +47,7 @@ bool NlpAdapter::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nn
   n = nlp_.numVariables();
   m = nlp_.numConstraints();
   nnz_jac_g = static_cast<Ipopt::Index>(nlp_.jacobianRows().size());
-  nnz_h_lag = 0;  // limited-memory Hessian only
+  nnz_h_lag = exact_hessian_ ? static_cast<Ipopt::Index>(nlp_.hessianRows().size()) : 0;
   index_style = C_STYLE;
   return true;
 }
@@ -60,17 +75,20 @@ bool NlpAdapter::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* 
 
 bool NlpAdapter::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj) {
   ++f_evals_;
+  const ScopedTimer timer(evaluation_seconds_);
   return guarded([&] { return nlp_.objective(x, obj); });
 }
 
 bool NlpAdapter::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad) {
   ++grad_evals_;
+  const ScopedTimer timer(evaluation_seconds_);
   return guarded([&] { return nlp_.objectiveGradient(x, grad); });
 }
 
 bool NlpAdapter::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
                         Ipopt::Number* g) {
   ++g_evals_;
+  const ScopedTimer timer(evaluation_seconds_);
   return guarded([&] { return nlp_.constraints(x, g); });
 }
 
@@ -83,7 +101,22 @@ bool NlpAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
     return true;
   }
   ++jac_evals_;
+  const ScopedTimer timer(evaluation_seconds_);
   return guarded([&] { return nlp_.jacobianValues(x, values); });
+}
+
+bool NlpAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+                        Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index nele_hess,
+                        Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  if (!exact_hessian_) return false;
+  if (!values) {
+    std::copy_n(nlp_.hessianRows().begin(), nele_hess, iRow);
+    std::copy_n(nlp_.hessianCols().begin(), nele_hess, jCol);
+    return true;
+  }
+  ++hess_evals_;
+  const ScopedTimer timer(evaluation_seconds_);
+  return guarded([&] { return nlp_.hessianValues(x, obj_factor, lambda, values); });
 }
 
 void NlpAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,

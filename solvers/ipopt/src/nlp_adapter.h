@@ -9,7 +9,8 @@ namespace coopt {
 
 class NlpAdapter final : public Ipopt::TNLP {
  public:
-  explicit NlpAdapter(Nlp& nlp) : nlp_(nlp) {}
+  /// exact_hessian: hand Ipopt the NLP's own Hessian (Nlp::hasHessian() must hold).
+  NlpAdapter(Nlp& nlp, bool exact_hessian) : nlp_(nlp), exact_hessian_(exact_hessian) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -25,6 +26,9 @@ class NlpAdapter final : public Ipopt::TNLP {
   bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
                   Ipopt::Index nele_jac, Ipopt::Index* iRow, Ipopt::Index* jCol,
                   Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess,
+              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                          const Ipopt::Number* g, const Ipopt::Number* lambda,
@@ -37,12 +41,17 @@ class NlpAdapter final : public Ipopt::TNLP {
   long gradientEvaluations() const { return grad_evals_; }
   long constraintEvaluations() const { return g_evals_; }
   long jacobianEvaluations() const { return jac_evals_; }
+  long hessianEvaluations() const { return hess_evals_; }
+  /// Seconds spent inside the NLP's evaluations.
+  double evaluationSeconds() const { return evaluation_seconds_; }
 
  private:
   Nlp& nlp_;
+  bool exact_hessian_;
   Eigen::VectorXd final_z_;
   double final_objective_ = 0.0;
-  long f_evals_ = 0, grad_evals_ = 0, g_evals_ = 0, jac_evals_ = 0;
+  double evaluation_seconds_ = 0.0;
+  long f_evals_ = 0, grad_evals_ = 0, g_evals_ = 0, jac_evals_ = 0, hess_evals_ = 0;
 };
 
 }  // namespace coopt

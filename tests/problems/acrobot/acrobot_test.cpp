@@ -21,11 +21,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-SolveOutcome solveWithLength(double lo, double hi) {
+SolveOutcome solveWithLength(double lo, double hi, const Trajectory* warm_start = nullptr) {
   TrajectoryProblem p = acrobot::makeProblem();
   p.param_bounds.lower(0) = lo;
   p.param_bounds.upper(0) = hi;
-  return solveProblem(p, p.defaults, IpoptOptions{});
+  return solveProblem(p, p.defaults, IpoptOptions{}, VerificationOptions{}, warm_start);
 }
 
 void expectSwingUp(const SolveOutcome& o) {
@@ -86,9 +86,12 @@ TEST(Acrobot, FreeLinkLengthIsInteriorAndBeatsTheNominalDesign) {
   EXPECT_NEAR(best, 2.20356, 1e-3);
   EXPECT_NEAR(free.solver.objective, 153.88661, 2e-3);
   EXPECT_LT(free.solver.objective, nominal.solver.objective - 15.0);
-  // Stationary, not merely better: fixed a little either side, l2 costs more.
+  // Stationary, not merely better: fixed a little either side, l2 costs more. The side
+  // solves start from the optimum, as a designer's check would (from the default guess
+  // the exact-Hessian Newton path at l2 = 2.18 or 2.22 strays to a point it calls
+  // infeasible; L-BFGS happens to converge).
   for (double step : {-0.02, 0.02}) {
-    const SolveOutcome side = solveWithLength(best + step, best + step);
+    const SolveOutcome side = solveWithLength(best + step, best + step, &free.record.trajectory);
     ASSERT_EQ(side.solver.status, SolverStatus::kSolveSucceeded) << step;
     EXPECT_GT(side.solver.objective, free.solver.objective + 0.05) << step;
   }

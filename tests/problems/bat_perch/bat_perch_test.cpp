@@ -13,11 +13,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-SolveOutcome solveBat(ParamFormulation formulation) {
+SolveOutcome solveBat(ParamFormulation formulation, double tolerance = IpoptOptions{}.tolerance) {
   const TrajectoryProblem problem = bat_perch::makeProblem();
   CollocationOptions options = problem.defaults;  // 81 knots, equal steps, trapezoid
   options.formulation = formulation;
-  return solveProblem(problem, options, IpoptOptions{});
+  IpoptOptions ipopt;
+  ipopt.tolerance = tolerance;
+  return solveProblem(problem, options, ipopt);
 }
 
 void expectThesisOptimum(const SolveOutcome& o) {
@@ -50,11 +52,13 @@ TEST(BatPerch, SharedFormulationReachesTheThesisOptimum) {
   EXPECT_NEAR(o.record.trajectory.duration(), 0.2658, 0.0005);
 }
 
-// With L-BFGS the augmented form is reported to stall in a worse local minimum; on this
-// machine it converges to the shared optimum, so both are held to the same figures.
+// With L-BFGS the augmented form is reported to stall in a worse local minimum; here it
+// converges to the shared optimum, so both are held to the same figures. At the default
+// tol 1e-8 each stops up to 0.1 mg inside its mass bounds (the bounds' multipliers are
+// small in seconds per kilogram), 2e-6 apart in t_f; at 1e-10 they agree to 1e-8.
 TEST(BatPerch, AugmentedFormulationAgreesWithShared) {
-  const SolveOutcome shared = solveBat(ParamFormulation::kShared);
-  const SolveOutcome augmented = solveBat(ParamFormulation::kAugmented);
+  const SolveOutcome shared = solveBat(ParamFormulation::kShared, 1e-10);
+  const SolveOutcome augmented = solveBat(ParamFormulation::kAugmented, 1e-10);
   expectThesisOptimum(augmented);
   EXPECT_NEAR(augmented.record.trajectory.duration() / shared.record.trajectory.duration(), 1.0, 1e-6);
   EXPECT_LT(augmented.record.param_spread.maxCoeff(), 1e-9);  // kg: the copies agree

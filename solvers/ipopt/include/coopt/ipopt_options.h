@@ -12,8 +12,10 @@ struct IpoptOptions {
   double tolerance = 1e-8;
   /// Iteration limit (Ipopt "max_iter").
   int max_iterations = 3000;
-  /// Hessian of the Lagrangian: "limited-memory" (L-BFGS) is the only one available so far.
-  std::string hessian_approximation = "limited-memory";
+  /// Hessian of the Lagrangian: "exact" (the NLP's own, Nlp::hessianValues; an NLP without
+  /// one fails with kInvalidOption), "limited-memory" (Ipopt's L-BFGS), or "auto": exact
+  /// when the NLP has one (DesignCollocation does), else limited-memory.
+  std::string hessian_approximation = "auto";
   /// Ipopt "honor_original_bounds". Ipopt relaxes every bound by bound_relax_factor (1e-8
   /// relative) while it iterates; "yes" then moves the answer onto the original bounds,
   /// which breaks the defects of inputs that ride a bound (the bat perch: 5e-3 rad/s^2
