@@ -13,8 +13,9 @@
 #include <vector>
 
 #include <ceres/jet.h>
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
+
+#include "coopt/spd_solve.h"
 
 namespace coopt::bat_perch {
 
@@ -107,7 +108,9 @@ struct BatDynamics {
 
   /// xdot = [qd; H^-1 (B u - N)] (4.7), with B = [0_3x3; I_3] (A.10): the inputs are the
   /// generalised forces of the three joints. H is symmetric positive definite, so a
-  /// Cholesky solve is both the cheapest and the most stable choice, and it runs on Jets.
+  /// Cholesky solve is both the cheapest and the most stable choice; coopt::solveSpd
+  /// factorises it once on the values and differentiates H qdd = rhs implicitly, which for
+  /// Jets and HessianJets costs far less than differentiating the factorisation.
   template <typename T>
   void operator()(const T* x, const T* u, const T* p, T* xdot) const {
     const T* q = x;
@@ -118,7 +121,7 @@ struct BatDynamics {
     biasForces(q, qd, p, N);
     Eigen::Matrix<T, 6, 1> rhs = -N;
     for (int i = 0; i < 3; ++i) rhs(3 + i) += u[i];
-    const Eigen::Matrix<T, 6, 1> qdd = H.llt().solve(rhs);
+    const Eigen::Matrix<T, 6, 1> qdd = coopt::solveSpd(H, rhs);
     for (int i = 0; i < 6; ++i) {
       xdot[i] = qd[i];
       xdot[6 + i] = qdd(i);

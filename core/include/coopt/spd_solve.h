@@ -1,0 +1,100 @@
+// coopt/spd_solve.h: x = H^-1 r for a small symmetric positive definite H, differentiated
+// implicitly. Use it in a plant where its dynamics solve with a mass matrix:
+//
+//   const Eigen::Matrix<T, 6, 1> qdd = coopt::solveSpd(H, rhs);   // not H.llt().solve(rhs)
+//
+// With T = double it is Eigen's LLT. With T = ceres::Jet or coopt::HessianJet the
+// factorisation runs once, on the values, and the derivatives come from differentiating
+// H x = r instead of the factorisation's own arithmetic:
+//   H x' = r' - H' x,                                   (first order)
+//   H x'' = r'' - H'' x - H' x'^T - x' H'^T,              (second order, per pair of inputs)
+// which gives the same numbers as differentiating the LLT step by step, for a fraction of
+// the work: the derivative parts meet only double matrices and one factorisation.
+//
+// Pitfalls:
+//  1. H must be symmetric positive definite at the value; an indefinite H gives a
+//     non-finite or wrong x, as Eigen's LLT does (its info() is not checked here).
+//  2. Only the lower triangle of H's values is factorised, but its derivatives are read
+//     in full: H must be symmetric in its derivatives too (mirror the triangles).
+#pragma once
+
+#include <array>
+
+#include <ceres/jet.h>
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "coopt/hessian_jet.h"
+
+namespace coopt {
+
+template <int n>
+Eigen::Matrix<double, n, 1> solveSpd(const Eigen::Matrix<double, n, n>& H, const Eigen::Matrix<double, n, 1>& r) {
+  return H.llt().solve(r);
+}
+
+template <int n, int N>
+Eigen::Matrix<ceres::Jet<double, N>, n, 1> solveSpd(const Eigen::Matrix<ceres::Jet<double, N>, n, n>& H,
+                                                  const Eigen::Matrix<ceres::Jet<double, N>, n, 1>& r) {
+  Eigen::Matrix<double, n, n> H0;
+  Eigen::Matrix<double, n, 1> r0;
+  for (int i = 0; i < n; ++i) {
+    r0(i) = r(i).a;
+    for (int j = 0; j < n; ++j) H0(i, j) = H(i, j).a;
+  }
+  const Eigen::LLT<Eigen::Matrix<double, n, n>> llt(H0);
+  const Eigen::Matrix<double, n, 1> x0 = llt.solve(r0);
+  // Column k of D: r_k' - H_k' x, one column per input direction.
+  Eigen::Matrix<double, n, N> D;
+  for (int i = 0; i < n; ++i) {
+    D.row(i) = r(i).v.transpose();
+    for (int j = 0; j < n; ++j) D.row(i) -= x0(j) * H(i, j).v.transpose();
+  }
+  const Eigen::Matrix<double, n, N> dx = llt.solve(D);
+  Eigen::Matrix<ceres::Jet<double, N>, n, 1> x;
+  for (int i = 0; i < n; ++i) {
+    x(i).a = x0(i);
+    x(i).v = dx.row(i).transpose();
+  }
+  return x;
+}
+
+template <int n, int N>
+Eigen::Matrix<HessianJet<N>, n, 1> solveSpd(const Eigen::Matrix<HessianJet<N>, n, n>& H,
+                                           const Eigen::Matrix<HessianJet<N>, n, 1>& r) {
+  Eigen::Matrix<double, n, n> H0;
+  Eigen::Matrix<double, n, 1> r0;
+  for (int i = 0; i < n; ++i) {
+    r0(i) = r(i).a;
+    for (int j = 0; j < n; ++j) H0(i, j) = H(i, j).a;
+  }
+  const Eigen::LLT<Eigen::Matrix<double, n, n>> llt(H0);
+  const Eigen::Matrix<double, n, 1> x0 = llt.solve(r0);
+  const Eigen::Matrix<double, n, n> Hinv = llt.solve(Eigen::Matrix<double, n, n>::Identity());
+  Eigen::Matrix<double, n, N> D;
+  for (int i = 0; i < n; ++i) {
+    D.row(i) = r(i).v.transpose();
+    for (int j = 0; j < n; ++j) D.row(i) -= x0(j) * H(i, j).v.transpose();
+  }
+  const Eigen::Matrix<double, n, N> dx = Hinv * D;
+  // S_i = r_i'' - sum_j (x_j H_ij'' + H_ij' x_j'^T + x_j' H_ij'^T); then x'' = H^-1 S.
+  Eigen::Matrix<HessianJet<N>, n, 1> x;
+  std::array<Eigen::Matrix<double, N, N>, n> S;
+  for (int i = 0; i < n; ++i) {
+    S[i] = r(i).h;
+    for (int j = 0; j < n; ++j) {
+      S[i] -= x0(j) * H(i, j).h;
+      S[i].noalias() -= H(i, j).v * dx.row(j);
+      S[i].noalias() -= dx.row(j).transpose() * H(i, j).v.transpose();
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    x(i).a = x0(i);
+    x(i).v = dx.row(i).transpose();
+    x(i).h = Hinv(i, 0) * S[0];
+    for (int m = 1; m < n; ++m) x(i).h += Hinv(i, m) * S[m];
+  }
+  return x;
+}
+
+}  // namespace coopt
