@@ -141,4 +141,26 @@ void BM_NlpConstraintsAndJacobian(benchmark::State& state, coopt::ParamFormulati
 BENCHMARK_CAPTURE(BM_NlpConstraintsAndJacobian, shared, coopt::ParamFormulation::kShared);
 BENCHMARK_CAPTURE(BM_NlpConstraintsAndJacobian, augmented, coopt::ParamFormulation::kAugmented);
 
+// The Hessian of the Lagrangian at a new point each iteration, with every multiplier
+// non-zero: the node Jacobians it needs, 80 midpoint Jacobians and Hessians, 81 knot
+// Hessians, and the chain rule of each interval.
+void BM_NlpHessian(benchmark::State& state, coopt::ParamFormulation formulation) {
+  const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
+  coopt::DesignCollocation nlp(problem, optionsFor(formulation));
+  const std::array<Eigen::VectorXd, 2> z = twoPoints(problem, nlp);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(nlp.numConstraints(), -1.0, 1.0);
+  std::vector<double> hess(nlp.hessianRows().size());
+  bool ok = true;
+  long iteration = 0;
+  for (auto _ : state) {
+    ok = nlp.hessianValues(z[iteration++ & 1].data(), 1.0, lambda.data(), hess.data()) && ok;
+    benchmark::DoNotOptimize(hess.data());
+    benchmark::ClobberMemory();
+  }
+  if (!ok) state.SkipWithError("hessianValues returned false");
+  state.counters["nonzeros"] = static_cast<double>(hess.size());
+}
+BENCHMARK_CAPTURE(BM_NlpHessian, shared, coopt::ParamFormulation::kShared);
+BENCHMARK_CAPTURE(BM_NlpHessian, augmented, coopt::ParamFormulation::kAugmented);
+
 }  // namespace
