@@ -33,27 +33,43 @@ Eigen::Matrix<double, n, 1> solveSpd(const Eigen::Matrix<double, n, n>& H, const
   return H.llt().solve(r);
 }
 
+namespace internal {
+
+// What both overloads share: the factorisation of H's values, x's value, and
+// D = r' - H' x, a column per input direction (Scalar: ceres::Jet or HessianJet, both
+// with a value .a and a gradient .v).
+template <typename Scalar, int n, int N>
+struct SpdFirstOrder {
+  Eigen::LLT<Eigen::Matrix<double, n, n>> llt;
+  Eigen::Matrix<double, n, 1> x0;
+  Eigen::Matrix<double, n, N> D;
+
+  SpdFirstOrder(const Eigen::Matrix<Scalar, n, n>& H, const Eigen::Matrix<Scalar, n, 1>& r) {
+    Eigen::Matrix<double, n, n> H0;
+    Eigen::Matrix<double, n, 1> r0;
+    for (int i = 0; i < n; ++i) {
+      r0(i) = r(i).a;
+      for (int j = 0; j < n; ++j) H0(i, j) = H(i, j).a;
+    }
+    llt.compute(H0);
+    x0 = llt.solve(r0);
+    for (int i = 0; i < n; ++i) {
+      D.row(i) = r(i).v.transpose();
+      for (int j = 0; j < n; ++j) D.row(i) -= x0(j) * H(i, j).v.transpose();
+    }
+  }
+};
+
+}  // namespace internal
+
 template <int n, int N>
 Eigen::Matrix<ceres::Jet<double, N>, n, 1> solveSpd(const Eigen::Matrix<ceres::Jet<double, N>, n, n>& H,
                                                   const Eigen::Matrix<ceres::Jet<double, N>, n, 1>& r) {
-  Eigen::Matrix<double, n, n> H0;
-  Eigen::Matrix<double, n, 1> r0;
-  for (int i = 0; i < n; ++i) {
-    r0(i) = r(i).a;
-    for (int j = 0; j < n; ++j) H0(i, j) = H(i, j).a;
-  }
-  const Eigen::LLT<Eigen::Matrix<double, n, n>> llt(H0);
-  const Eigen::Matrix<double, n, 1> x0 = llt.solve(r0);
-  // Column k of D: r_k' - H_k' x, one column per input direction.
-  Eigen::Matrix<double, n, N> D;
-  for (int i = 0; i < n; ++i) {
-    D.row(i) = r(i).v.transpose();
-    for (int j = 0; j < n; ++j) D.row(i) -= x0(j) * H(i, j).v.transpose();
-  }
-  const Eigen::Matrix<double, n, N> dx = llt.solve(D);
+  const internal::SpdFirstOrder<ceres::Jet<double, N>, n, N> first(H, r);
+  const Eigen::Matrix<double, n, N> dx = first.llt.solve(first.D);
   Eigen::Matrix<ceres::Jet<double, N>, n, 1> x;
   for (int i = 0; i < n; ++i) {
-    x(i).a = x0(i);
+    x(i).a = first.x0(i);
     x(i).v = dx.row(i).transpose();
   }
   return x;
@@ -62,34 +78,22 @@ Eigen::Matrix<ceres::Jet<double, N>, n, 1> solveSpd(const Eigen::Matrix<ceres::J
 template <int n, int N>
 Eigen::Matrix<HessianJet<N>, n, 1> solveSpd(const Eigen::Matrix<HessianJet<N>, n, n>& H,
                                            const Eigen::Matrix<HessianJet<N>, n, 1>& r) {
-  Eigen::Matrix<double, n, n> H0;
-  Eigen::Matrix<double, n, 1> r0;
-  for (int i = 0; i < n; ++i) {
-    r0(i) = r(i).a;
-    for (int j = 0; j < n; ++j) H0(i, j) = H(i, j).a;
-  }
-  const Eigen::LLT<Eigen::Matrix<double, n, n>> llt(H0);
-  const Eigen::Matrix<double, n, 1> x0 = llt.solve(r0);
-  const Eigen::Matrix<double, n, n> Hinv = llt.solve(Eigen::Matrix<double, n, n>::Identity());
-  Eigen::Matrix<double, n, N> D;
-  for (int i = 0; i < n; ++i) {
-    D.row(i) = r(i).v.transpose();
-    for (int j = 0; j < n; ++j) D.row(i) -= x0(j) * H(i, j).v.transpose();
-  }
-  const Eigen::Matrix<double, n, N> dx = Hinv * D;
+  const internal::SpdFirstOrder<HessianJet<N>, n, N> first(H, r);
+  const Eigen::Matrix<double, n, n> Hinv = first.llt.solve(Eigen::Matrix<double, n, n>::Identity());
+  const Eigen::Matrix<double, n, N> dx = Hinv * first.D;
   // S_i = r_i'' - sum_j (x_j H_ij'' + H_ij' x_j'^T + x_j' H_ij'^T); then x'' = H^-1 S.
-  Eigen::Matrix<HessianJet<N>, n, 1> x;
   std::array<Eigen::Matrix<double, N, N>, n> S;
   for (int i = 0; i < n; ++i) {
     S[i] = r(i).h;
     for (int j = 0; j < n; ++j) {
-      S[i] -= x0(j) * H(i, j).h;
+      S[i] -= first.x0(j) * H(i, j).h;
       S[i].noalias() -= H(i, j).v * dx.row(j);
       S[i].noalias() -= dx.row(j).transpose() * H(i, j).v.transpose();
     }
   }
+  Eigen::Matrix<HessianJet<N>, n, 1> x;
   for (int i = 0; i < n; ++i) {
-    x(i).a = x0(i);
+    x(i).a = first.x0(i);
     x(i).v = dx.row(i).transpose();
     x(i).h = Hinv(i, 0) * S[0];
     for (int m = 1; m < n; ++m) x(i).h += Hinv(i, m) * S[m];
