@@ -2,7 +2,8 @@
 //
 // A plant is written ONCE as a functor with a templated call operator (see
 // autodiff_plant.h for the contract), and wrapped in AutoDiffPlant<Functor>, which
-// implements this interface: values with double, exact Jacobians with ceres::Jet.
+// implements this interface: values with double, exact Jacobians with ceres::Jet, exact
+// weighted Hessians with coopt::HessianJet (hessian_jet.h).
 //
 //   struct Pendulum {
 //     static constexpr int kStates = 2, kInputs = 1, kParams = 1;
