@@ -6,7 +6,7 @@
 
 #include "bat_perch/bat_drawing.h"
 #include "bat_perch/bat_plant.h"
-#include "coopt/autodiff_plant.h"
+#include "coopt/manipulator_plant.h"
 
 namespace coopt {
 namespace bat_perch {
@@ -31,7 +31,7 @@ TrajectoryProblem makeProblem() {
   p.name = "bat_perch";
   p.description = "minimum-time inverted perch of the 6-DoF bat robot, link masses as design (thesis ch. 4)";
   const BatDynamics dynamics;
-  p.plant = std::make_shared<AutoDiffPlant<BatDynamics>>(dynamics);
+  p.plant = std::make_shared<ManipulatorPlant<BatDynamics>>(dynamics);
   // Side view drawn with the plant's own dimensions; first point the trunk CoM (fig. 4.3).
   p.drawing = [dynamics](const Eigen::VectorXd& x, const Eigen::VectorXd&) { return drawBat(dynamics, x); };
 

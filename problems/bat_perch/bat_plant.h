@@ -1,5 +1,5 @@
-// bat_perch/bat_plant.h: the five-body perching-bat model of thesis chapter 4.1 as an
-// AutoDiffPlant functor (see coopt/autodiff_plant.h for the contract).
+// bat_perch/bat_plant.h: the five-body perching-bat model of thesis chapter 4.1 as a
+// manipulator-form functor (see coopt/manipulator_plant.h for the contract).
 //
 //   q = [q_y, b_x, b_z, q_fl, q_t, q_m]      (4.1): pitch, trunk position, wing, tail, shifter
 //   x = [q; qd],  u = [u_fl, u_t, u_m],  p = alpha = [alpha_fl, alpha_t, alpha_m]  (4.8)
@@ -15,12 +15,12 @@
 #include <ceres/jet.h>
 #include <Eigen/Core>
 
-#include "coopt/spd_solve.h"
+#include "coopt/manipulator_plant.h"
 
 namespace coopt::bat_perch {
 
 struct BatDynamics {
-  static constexpr int kStates = 12, kInputs = 3, kParams = 3;
+  static constexpr int kDof = 6, kStates = 12, kInputs = 3, kParams = 3;
 
   // Table A.1 (SI). The link masses alpha are NOT here: they are design parameters and
   // must arrive as T-typed arguments so that their Jacobian columns are differentiated.
@@ -106,26 +106,23 @@ struct BatDynamics {
     N(5) = -am * (qm * vy2 + g * sy);
   }
 
-  /// xdot = [qd; H^-1 (B u - N)] (4.7), with B = [0_3x3; I_3] (A.10): the inputs are the
-  /// generalised forces of the three joints. H is symmetric positive definite, so a
-  /// Cholesky solve is both the cheapest and the most stable choice; coopt::solveSpd
-  /// factorises it once on the values and differentiates H qdd = rhs implicitly, which for
-  /// Jets and HessianJets costs far less than differentiating the factorisation.
+  /// The inputs are the generalised forces of the three joints: B u with B = [0_3x3; I_3]
+  /// (A.10).
+  template <typename T>
+  void inputForces(const T* /*q*/, const T* /*qd*/, const T* u, const T* /*alpha*/,
+                   Eigen::Matrix<T, 6, 1>& tau) const {
+    for (int i = 0; i < 3; ++i) {
+      tau(i) = T(0.0);
+      tau(3 + i) = u[i];
+    }
+  }
+
+  /// xdot = [qd; H^-1 (B u - N)] (4.7), composed by coopt::manipulatorDynamics. The
+  /// problem uses ManipulatorPlant, which differentiates H, N and B u separately; this
+  /// first-order form lets AutoDiffPlant differentiate the composition as a check.
   template <typename T>
   void operator()(const T* x, const T* u, const T* p, T* xdot) const {
-    const T* q = x;
-    const T* qd = x + 6;
-    Eigen::Matrix<T, 6, 6> H;
-    Eigen::Matrix<T, 6, 1> N;
-    massMatrix(q, p, H);
-    biasForces(q, qd, p, N);
-    Eigen::Matrix<T, 6, 1> rhs = -N;
-    for (int i = 0; i < 3; ++i) rhs(3 + i) += u[i];
-    const Eigen::Matrix<T, 6, 1> qdd = coopt::solveSpd(H, rhs);
-    for (int i = 0; i < 6; ++i) {
-      xdot[i] = qd[i];
-      xdot[6 + i] = qdd(i);
-    }
+    coopt::manipulatorDynamics(*this, x, u, p, xdot);
   }
 };
 

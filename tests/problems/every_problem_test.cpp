@@ -1,6 +1,9 @@
 // One suite for every problem coopt knows (compare Crocoddyl's all-models tests): the
 // built-in ones and the example out-of-tree plugin. A problem added under problems/ is
 // checked here without writing a test of its own.
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -17,6 +20,8 @@ namespace coopt {
 namespace {
 
 using testing::everyProblem;
+
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
 std::vector<std::string> problemNames() {
   std::vector<std::string> names;
@@ -82,7 +87,9 @@ TEST_P(EveryProblem, PlantJacobianMatchesFiniteDifferences) {
 
 // The columns of an exact Hessian against central differences of an exact gradient:
 // H(., i) ~ (g(w + s e_i) - g(w - s e_i)) / 2s, steps and tolerance as for the Jacobian
-// above (g in place of f). H must also be symmetric.
+// above (g in place of f), plus the rounding floor of the difference, which matters where
+// a step is small against a large gradient (the bat's masses: steps of 3e-8 kg against
+// gradients of 1e4). H must also be symmetric.
 template <typename Gradient>
 void expectHessianMatchesGradientDifferences(const Eigen::MatrixXd& H, const Eigen::VectorXd& w,
                                              const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
@@ -97,10 +104,14 @@ void expectHessianMatchesGradientDifferences(const Eigen::MatrixXd& H, const Eig
     Eigen::VectorXd a = w, b = w;
     a(i) += step;
     b(i) -= step;
-    const Eigen::VectorXd fd = (gradient(a) - gradient(b)) / (2 * step);
-    for (Eigen::Index r = 0; r < w.size(); ++r)
-      EXPECT_NEAR(H(r, i), fd(r), 1e-6 * (1 + std::abs(H(r, i)) + g_max * 1e-3))
+    const Eigen::VectorXd ga = gradient(a), gb = gradient(b);
+    const Eigen::VectorXd fd = (ga - gb) / (2 * step);
+    for (Eigen::Index r = 0; r < w.size(); ++r) {
+      // The difference's own floor: a few ulps of g_r, divided by the step.
+      const double rounding = 10 * kEpsilon * std::max(std::abs(ga(r)), std::abs(gb(r))) / step;
+      EXPECT_NEAR(H(r, i), fd(r), 1e-6 * (1 + std::abs(H(r, i)) + g_max * 1e-3) + rounding)
           << what << ": d^2 / d w_" << r << " d w_" << i;
+    }
   }
 }
 
