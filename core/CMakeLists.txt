@@ -8,6 +8,7 @@ add_library(coopt_core SHARED
   src/collocation_options.cpp
   src/constraint_violations.cpp
   src/design_collocation.cpp
+  src/design_collocation_scaling.cpp
   src/hermite_simpson.cpp
   src/interval_defect.cpp
   src/lobatto_defect.cpp
@@ -18,7 +19,8 @@ add_library(coopt_core SHARED
   src/solution_files.cpp
   src/solution_reader.cpp
   src/trajectory.cpp
-  src/trajectory_problem.cpp)
+  src/trajectory_problem.cpp
+  src/typical_magnitude.cpp)
 add_library(coopt::core ALIAS coopt_core)
 set_target_properties(coopt_core PROPERTIES OUTPUT_NAME coopt_core EXPORT_NAME core
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -71,6 +71,13 @@ class DesignCollocation final : public Nlp {
   const std::vector<int>& hessianCols() const override { return hess_cols_; }
   bool hessianValues(const double* z, double sigma, const double* lambda, double* values) override;
 
+  /// Scale factors from the bounds and the initial point, physics-free: each state, input,
+  /// parameter and step by 1 / its typicalMagnitude() (coopt/typical_magnitude.h), each
+  /// defect row like its state per typical step, each boundary row by 1 / |A| times the
+  /// typical magnitudes, the objective by 1 (core/src/design_collocation_scaling.cpp).
+  bool scaleFactors(double& objective, Eigen::Ref<Eigen::VectorXd> variables,
+                    Eigen::Ref<Eigen::VectorXd> constraints) const override;
+
   /// z packed from a trajectory with a row per node (times are read only at the knots: t_f
   /// and, with free steps, the step lengths).
   Eigen::VectorXd pack(const Trajectory& trajectory) const;

@@ -1,8 +1,9 @@
 // coopt/nlp.h: a smooth nonlinear program
 //   minimize F(z)  subject to  z_l <= z <= z_u,  g_l <= G(z) <= g_u,
 // with a sparse constraint Jacobian whose pattern is fixed and, optionally, the exact Hessian
-// of the Lagrangian L = sigma F(z) + lambda^T G(z) with a fixed pattern too. The solver
-// adapters see only this interface: they know no physics and no collocation.
+// of the Lagrangian L = sigma F(z) + lambda^T G(z) with a fixed pattern too, and, optionally,
+// scale factors for a solver to work in. The solver adapters see only this interface: they
+// know no physics and no collocation.
 #pragma once
 
 #include <vector>
@@ -41,6 +42,15 @@ class Nlp {
   /// sigma * d^2 F/dz^2 + sum_r lambda[r] * d^2 G_r/dz^2 at z (lambda: numConstraints()).
   virtual bool hessianValues(const double* /*z*/, double /*sigma*/, const double* /*lambda*/,
                              double* /*values*/) {
+    return false;
+  }
+
+  /// Scale factors a solver may work with instead of the problem's own units: it then
+  /// solves for s_z z with s_F F and s_G G (each factor positive and finite). One for the
+  /// objective, one per variable (numVariables()), one per constraint (numConstraints()).
+  /// Returns false, leaving them untouched, when the NLP proposes none (the default).
+  virtual bool scaleFactors(double& /*objective*/, Eigen::Ref<Eigen::VectorXd> /*variables*/,
+                            Eigen::Ref<Eigen::VectorXd> /*constraints*/) const {
     return false;
   }
 
