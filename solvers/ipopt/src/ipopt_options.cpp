@@ -16,6 +16,8 @@ void validate(const IpoptOptions& o) {
       o.hessian_approximation != "limited-memory")
     throw std::invalid_argument("hessian approximation '" + o.hessian_approximation +
                                 "' is not one of: auto, exact, limited-memory");
+  if (o.scaling != "auto" && o.scaling != "gradient-based" && o.scaling != "off")
+    throw std::invalid_argument("scaling '" + o.scaling + "' is not one of: auto, gradient-based, off");
   if (o.print_level < 0 || o.print_level > 12)
     throw std::invalid_argument("ipopt print_level must be in 0..12 (got " +
                                 std::to_string(o.print_level) + ")");

@@ -1,6 +1,7 @@
 #include "coopt/ipopt_solver.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -57,6 +58,23 @@ std::string setRawOption(Ipopt::IpoptApplication& app, const std::string& name,
   }
 }
 
+// The NLP's scale factors, if it proposes usable ones: each positive and finite.
+bool proposedScaling(const Nlp& nlp, ScaleFactors& factors) {
+  factors.variables.setOnes(nlp.numVariables());
+  factors.constraints.setOnes(nlp.numConstraints());
+  if (!nlp.scaleFactors(factors.objective, factors.variables, factors.constraints)) return false;
+  const auto usable = [](const Eigen::VectorXd& v) { return v.allFinite() && (v.array() > 0.0).all(); };
+  return factors.objective > 0.0 && std::isfinite(factors.objective) && usable(factors.variables) &&
+         usable(factors.constraints);
+}
+
+// Ipopt's nlp_scaling_method in coopt's words (IpoptOptions::scaling).
+std::string scalingName(const std::string& method) {
+  if (method == "user-scaling") return "auto";
+  if (method == "none") return "off";
+  return method;  // gradient-based, or another Ipopt method set with a raw option
+}
+
 }  // namespace
 
 IpoptSolver::IpoptSolver(IpoptOptions options) : options_(std::move(options)) {
@@ -80,6 +98,11 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
     return result;
   }
   app->Options()->SetStringValue("hessian_approximation", result.hessian);
+  ScaleFactors factors;
+  const bool proposed = options_.scaling == "auto" && proposedScaling(nlp, factors);
+  app->Options()->SetStringValue("nlp_scaling_method", options_.scaling == "off" ? "none"
+                                                       : proposed            ? "user-scaling"
+                                                                             : "gradient-based");
   for (const auto& [name, value] : options_.raw) {
     const std::string error = setRawOption(*app, name, value);
     if (!error.empty()) {
@@ -88,13 +111,25 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
       return result;
     }
   }
+  // A raw nlp_scaling_method wins like any raw option: report what Ipopt will use, and
+  // refuse user-scaling when there are no factors to give it.
+  std::string method;
+  app->Options()->GetStringValue("nlp_scaling_method", method, "");
+  const bool user_scaling = method == "user-scaling";
+  if (user_scaling && !proposed && !proposedScaling(nlp, factors)) {
+    result.status = SolverStatus::kInvalidOption;
+    result.message = "Ipopt option 'nlp_scaling_method=user-scaling' needs an NLP that proposes scale factors "
+                     "(positive and finite); this one has none";
+    return result;
+  }
+  result.scaling = scalingName(method);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.status = SolverStatus::kInvalidOption;
     result.message = "Ipopt could not initialise with these options";
     return result;
   }
 
-  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, exact);
+  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, exact, user_scaling ? &factors : nullptr);
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -119,6 +119,17 @@ bool NlpAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
   return guarded([&] { return nlp_.hessianValues(x, obj_factor, lambda, values); });
 }
 
+bool NlpAdapter::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                                        Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                                        Ipopt::Number* g_scaling) {
+  if (!scaling_) return false;
+  obj_scaling = scaling_->objective;
+  use_x_scaling = use_g_scaling = true;
+  std::copy_n(scaling_->variables.data(), n, x_scaling);
+  std::copy_n(scaling_->constraints.data(), m, g_scaling);
+  return true;
+}
+
 void NlpAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
                                    const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
                                    const Ipopt::Number*, const Ipopt::Number*,

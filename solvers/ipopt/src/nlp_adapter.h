@@ -7,10 +7,19 @@
 
 namespace coopt {
 
+/// Scale factors for Ipopt's "user-scaling" (Nlp::scaleFactors).
+struct ScaleFactors {
+  double objective = 1.0;
+  Eigen::VectorXd variables, constraints;
+};
+
 class NlpAdapter final : public Ipopt::TNLP {
  public:
   /// exact_hessian: hand Ipopt the NLP's own Hessian (Nlp::hasHessian() must hold).
-  NlpAdapter(Nlp& nlp, bool exact_hessian) : nlp_(nlp), exact_hessian_(exact_hessian) {}
+  /// scaling: what get_scaling_parameters answers; null: none (Ipopt then asks only with
+  /// nlp_scaling_method=user-scaling, which the solver does not set without factors).
+  NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling)
+      : nlp_(nlp), exact_hessian_(exact_hessian), scaling_(scaling) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -29,6 +38,9 @@ class NlpAdapter final : public Ipopt::TNLP {
   bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
               Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess,
               Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                              Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                              Ipopt::Number* g_scaling) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                          const Ipopt::Number* g, const Ipopt::Number* lambda,
@@ -48,6 +60,7 @@ class NlpAdapter final : public Ipopt::TNLP {
  private:
   Nlp& nlp_;
   bool exact_hessian_;
+  const ScaleFactors* scaling_;
   Eigen::VectorXd final_z_;
   double final_objective_ = 0.0;
   double evaluation_seconds_ = 0.0;

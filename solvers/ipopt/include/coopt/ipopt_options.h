@@ -16,6 +16,8 @@ struct IpoptOptions {
   /// one fails with kInvalidOption), "limited-memory" (Ipopt's L-BFGS), or "auto": exact
   /// when the NLP has one (DesignCollocation does), else limited-memory.
   std::string hessian_approximation = "auto";
+  /// "auto" (Nlp::scaleFactors, else gradient-based; fastest on the bat), "gradient-based" (Ipopt's own) or "off".
+  std::string scaling = "auto";
   /// Ipopt "honor_original_bounds". Ipopt relaxes every bound by bound_relax_factor (1e-8
   /// relative) while it iterates; "yes" then moves the answer onto the original bounds,
   /// which breaks the defects of inputs that ride a bound (the bat perch: 5e-3 rad/s^2

@@ -28,6 +28,8 @@ struct SolverResult {
   int iterations = 0;
   double wall_time = 0.0;   ///< seconds spent in Ipopt, evaluations included
   std::string hessian;       ///< the Hessian used: "exact" or "limited-memory"
+  std::string scaling;       ///< the scaling used: "auto" (the NLP's factors), "gradient-based", "off", or
+                             ///< another Ipopt nlp_scaling_method named with a raw option
   double evaluation_time = 0.0;  ///< of which in the NLP's evaluations (the rest is Ipopt's)
   long objective_evaluations = 0, gradient_evaluations = 0;
   long constraint_evaluations = 0, jacobian_evaluations = 0, hessian_evaluations = 0;
