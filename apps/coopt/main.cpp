@@ -4,6 +4,7 @@
 //   coopt solve NAME [--plugin LIB]... [--knots K] [--formulation shared|augmented] [--time-steps equal|free]
 //                    [--transcription NAME] [--quadrature trapezoid|collocation] [--out DIR] [--plot]
 //                    [--init DIR/solution.json] [--config FILE.json] [--set KEY=VALUE]...
+//                    [--hessian auto|exact|limited-memory] [--scaling auto|gradient-based|off]
 //                    [--ipopt NAME=VALUE]...
 //   coopt plot DIR
 // Exit status: 0 solved and verified (or plotted), 1 the solver failed, 2 bad input,
@@ -195,6 +196,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--tol", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
   solve_cmd->add_option("--max-iter", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
   solve_cmd->add_option("--hessian", a.ipopt.hessian_approximation, "Hessian of the Lagrangian: auto (exact when available), exact, limited-memory")
+      ->capture_default_str();
+  solve_cmd->add_option("--scaling", a.ipopt.scaling,
+                        "auto (from the bounds and the guess), gradient-based (Ipopt's own), off")
       ->capture_default_str();
   solve_cmd->add_option("--print-level", a.ipopt.print_level, "Ipopt print_level 0..12")
       ->capture_default_str();

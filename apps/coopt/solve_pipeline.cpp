@@ -64,6 +64,7 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   r.jacobian_evaluations = out.solver.jacobian_evaluations;
   r.hessian_evaluations = out.solver.hessian_evaluations;
   r.hessian_approximation = out.solver.hessian;
+  r.scaling = out.solver.scaling;
   r.state_units = problem.state_units;
   r.input_units = problem.input_units;
   r.param_units = problem.param_units;

@@ -23,7 +23,8 @@ void printSummary(std::ostream& out, const TrajectoryProblem& problem, const Sol
   out << "iterations    " << r.iterations << " in " << format("%.3f", r.wall_time) << " s (f "
       << r.objective_evaluations << ", g " << r.constraint_evaluations << ", grad "
       << r.gradient_evaluations << ", jac " << r.jacobian_evaluations << ", hess "
-      << r.hessian_evaluations << "; " << r.hessian_approximation << " Hessian)\n";
+      << r.hessian_evaluations << "; " << r.hessian_approximation << " Hessian, " << r.scaling
+      << " scaling)\n";
   if (r.trajectory.numKnots() == 0) return;
   out << "t_f           " << format("%.3f", r.trajectory.duration() * 1e3) << " ms\n";
   out << "objective     " << format("%.9g", r.objective) << "\n";

@@ -68,7 +68,8 @@ json toJson(const SolutionRecord& s) {
                  {"constraint_evaluations", s.constraint_evaluations},
                  {"jacobian_evaluations", s.jacobian_evaluations},
                  {"hessian_evaluations", s.hessian_evaluations},
-                 {"hessian_approximation", s.hessian_approximation}};
+                 {"hessian_approximation", s.hessian_approximation},
+                 {"scaling", s.scaling}};
   // The one field that differs between two runs of the same command; everything else is
   // reproducible to the bit (tests/apps/cli_test.cmake checks it).
   j["timing"] = {{"wall_time", s.wall_time}};

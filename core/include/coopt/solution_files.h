@@ -41,6 +41,7 @@ struct SolutionRecord {
   long objective_evaluations = 0, gradient_evaluations = 0;
   long constraint_evaluations = 0, jacobian_evaluations = 0, hessian_evaluations = 0;
   std::string hessian_approximation;  ///< "exact" or "limited-memory"
+  std::string scaling;                ///< "auto", "gradient-based" or "off" (IpoptOptions::scaling)
   double max_defect = 0.0;       ///< largest |defect| at the returned point
   ResidualErrors residual;       ///< the per-interval error estimate (coopt/residual_error.h)
   VerificationReport verification;
