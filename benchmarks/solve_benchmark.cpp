@@ -1,11 +1,11 @@
 // coopt_solve_benchmark: whole solves of one problem from its default guess, repeated, with
-// the medians of what each costs (benchmarks/README.md). For each formulation, Hessian and
-// mesh asked for: iterations, t_f, set-up time (building the NLP), solve time, and how much
+// the medians of what each costs (benchmarks/README.md). For each formulation, Hessian,
+// scaling and mesh asked for: iterations, t_f, set-up time (building the NLP), solve time, and how much
 // of the solve is our evaluations rather than Ipopt's own work. With several meshes it fits
 // the exponent b of solve time ~ K^b (least squares on the logs). Also writes a CSV.
 //
 //   coopt_solve_benchmark [--problem bat_perch] [--intervals 80 ...] [--hessian exact ...]
-//                         [--formulation shared ...] [--runs 5] [--csv FILE]
+//                         [--formulation shared ...] [--scaling auto ...] [--runs 5] [--csv FILE]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,19 +30,20 @@ double median(std::vector<double> v) {
 }
 
 struct Row {
-  std::string formulation, hessian, status;
+  std::string formulation, hessian, scaling, status;
   int intervals = 0, iterations = 0;
   double objective = 0, setup = 0, solve = 0, evaluations = 0, solve_min = 0, solve_max = 0;
 };
 
 Row measure(const coopt::TrajectoryProblem& problem, const std::string& formulation,
-            const std::string& hessian, int intervals, int runs) {
+            const std::string& hessian, const std::string& scaling, int intervals, int runs) {
   coopt::CollocationOptions options = problem.defaults;
   options.knots = intervals + 1;
   options.formulation = coopt::parseFormulation(formulation);
   coopt::IpoptOptions ipopt;
   ipopt.hessian_approximation = hessian;
-  Row row{formulation, hessian, "", intervals};
+  ipopt.scaling = scaling;
+  Row row{formulation, hessian, scaling, "", intervals};
   std::vector<double> setup, solve, evaluations;
   for (int r = 0; r < runs; ++r) {
     const auto start = std::chrono::steady_clock::now();
@@ -80,12 +81,14 @@ int main(int argc, char** argv) {
   CLI::App app{"coopt_solve_benchmark: whole solves, repeated, with the medians"};
   std::string problem_name = "bat_perch", csv;
   std::vector<int> intervals = {80};
-  std::vector<std::string> hessians = {"exact", "limited-memory"}, formulations = {"shared"};
+  std::vector<std::string> hessians = {"exact", "limited-memory"}, formulations = {"shared"},
+                           scalings = {coopt::IpoptOptions{}.scaling};
   int runs = 5;
   app.add_option("--problem", problem_name, "a built-in problem")->capture_default_str();
   app.add_option("--intervals", intervals, "meshes K (knots K + 1)")->capture_default_str();
   app.add_option("--hessian", hessians, "exact and/or limited-memory")->capture_default_str();
   app.add_option("--formulation", formulations, "shared and/or augmented")->capture_default_str();
+  app.add_option("--scaling", scalings, "auto, gradient-based and/or off")->capture_default_str();
   app.add_option("--runs", runs, "solves per case; medians are reported")->check(CLI::PositiveNumber);
   app.add_option("--csv", csv, "also write the table to this file");
   CLI11_PARSE(app, argc, argv);
@@ -95,33 +98,36 @@ int main(int argc, char** argv) {
     if (!entry) throw std::invalid_argument("unknown problem '" + problem_name + "'");
     const coopt::TrajectoryProblem problem = entry->make();
     std::vector<Row> rows;
-    std::printf("%-10s %-15s %5s %6s %12s %10s %10s %16s %8s  %s\n", "params", "hessian", "K", "iter",
-                "objective", "setup ms", "solve s", "(min-max)", "ours %", "status");
+    std::printf("%-10s %-15s %-14s %5s %6s %12s %10s %10s %16s %8s  %s\n", "params", "hessian", "scaling", "K",
+                "iter", "objective", "setup ms", "solve s", "(min-max)", "ours %", "status");
     for (const std::string& f : formulations)
       for (const std::string& h : hessians)
-        for (int k : intervals) {
-          const Row r = measure(problem, f, h, k, runs);
-          rows.push_back(r);
-          std::printf("%-10s %-15s %5d %6d %12.7g %10.2f %10.3f %7.3f-%-8.3f %8.1f  %s\n", f.c_str(), h.c_str(),
-                      k, r.iterations, r.objective, 1e3 * r.setup, r.solve, r.solve_min, r.solve_max,
-                      100.0 * r.evaluations / r.solve, r.status.c_str());
-          std::fflush(stdout);
-        }
+        for (const std::string& s : scalings)
+          for (int k : intervals) {
+            const Row r = measure(problem, f, h, s, k, runs);
+            rows.push_back(r);
+            std::printf("%-10s %-15s %-14s %5d %6d %12.7g %10.2f %10.3f %7.3f-%-8.3f %8.1f  %s\n", f.c_str(),
+                        h.c_str(), s.c_str(), k, r.iterations, r.objective, 1e3 * r.setup, r.solve, r.solve_min,
+                        r.solve_max, 100.0 * r.evaluations / r.solve, r.status.c_str());
+            std::fflush(stdout);
+          }
     if (intervals.size() > 1)
       for (const std::string& f : formulations)
-        for (const std::string& h : hessians) {
-          std::vector<Row> sel;
-          std::copy_if(rows.begin(), rows.end(), std::back_inserter(sel),
-                       [&](const Row& r) { return r.formulation == f && r.hessian == h; });
-          std::printf("solve time ~ K^%.2f (%s, %s, K = %d to %d)\n", fittedExponent(sel), f.c_str(), h.c_str(),
-                      intervals.front(), intervals.back());
-        }
+        for (const std::string& h : hessians)
+          for (const std::string& s : scalings) {
+            std::vector<Row> sel;
+            std::copy_if(rows.begin(), rows.end(), std::back_inserter(sel), [&](const Row& r) {
+              return r.formulation == f && r.hessian == h && r.scaling == s;
+            });
+            std::printf("solve time ~ K^%.2f (%s, %s, %s scaling, K = %d to %d)\n", fittedExponent(sel), f.c_str(),
+                        h.c_str(), s.c_str(), intervals.front(), intervals.back());
+          }
     if (!csv.empty()) {
       std::ofstream out(csv);
-      out << "formulation,hessian,intervals,iterations,objective,setup_s,solve_s,solve_min_s,solve_max_s,"
+      out << "formulation,hessian,scaling,intervals,iterations,objective,setup_s,solve_s,solve_min_s,solve_max_s,"
              "evaluation_s,status\n";
       for (const Row& r : rows)
-        out << r.formulation << ',' << r.hessian << ',' << r.intervals << ',' << r.iterations << ','
+        out << r.formulation << ',' << r.hessian << ',' << r.scaling << ',' << r.intervals << ',' << r.iterations << ','
             << r.objective << ',' << r.setup << ',' << r.solve << ',' << r.solve_min << ',' << r.solve_max << ','
             << r.evaluations << ',' << r.status << '\n';
       if (!out) throw std::runtime_error("could not write " + csv);
