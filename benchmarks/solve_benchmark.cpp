@@ -36,11 +36,11 @@ struct Row {
 };
 
 Row measure(const coopt::TrajectoryProblem& problem, const std::string& formulation,
-            const std::string& hessian, const std::string& scaling, int intervals, int runs) {
+            const std::string& hessian, const std::string& scaling, int intervals, int runs,
+            coopt::IpoptOptions ipopt) {
   coopt::CollocationOptions options = problem.defaults;
   options.knots = intervals + 1;
   options.formulation = coopt::parseFormulation(formulation);
-  coopt::IpoptOptions ipopt;
   ipopt.hessian_approximation = hessian;
   ipopt.scaling = scaling;
   Row row{formulation, hessian, scaling, "", intervals};
@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   std::vector<int> intervals = {80};
   std::vector<std::string> hessians = {"exact", "limited-memory"}, formulations = {"shared"},
                            scalings = {coopt::IpoptOptions{}.scaling};
+  std::vector<std::string> raw_options;
   int runs = 5;
   app.add_option("--problem", problem_name, "a built-in problem")->capture_default_str();
   app.add_option("--intervals", intervals, "meshes K (knots K + 1)")->capture_default_str();
@@ -91,9 +92,12 @@ int main(int argc, char** argv) {
   app.add_option("--scaling", scalings, "auto, gradient-based and/or off")->capture_default_str();
   app.add_option("--runs", runs, "solves per case; medians are reported")->check(CLI::PositiveNumber);
   app.add_option("--csv", csv, "also write the table to this file");
+  app.add_option("--ipopt", raw_options, "NAME=VALUE: any Ipopt option, for every case");
   CLI11_PARSE(app, argc, argv);
 
   try {
+    coopt::IpoptOptions ipopt;
+    for (const std::string& o : raw_options) ipopt.raw.push_back(coopt::parseRawOption(o));
     const coopt::ProblemEntry* entry = coopt::builtinProblems().find(problem_name);
     if (!entry) throw std::invalid_argument("unknown problem '" + problem_name + "'");
     const coopt::TrajectoryProblem problem = entry->make();
@@ -104,7 +108,7 @@ int main(int argc, char** argv) {
       for (const std::string& h : hessians)
         for (const std::string& s : scalings)
           for (int k : intervals) {
-            const Row r = measure(problem, f, h, s, k, runs);
+            const Row r = measure(problem, f, h, s, k, runs, ipopt);
             rows.push_back(r);
             std::printf("%-10s %-15s %-14s %5d %6d %12.7g %10.2f %10.3f %7.3f-%-8.3f %8.1f  %s\n", f.c_str(),
                         h.c_str(), s.c_str(), k, r.iterations, r.objective, 1e3 * r.setup, r.solve, r.solve_min,
