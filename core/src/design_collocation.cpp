@@ -54,13 +54,15 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem,
   interval_cost_row_.setZero(defect_->jacobianCols());
   final_grad_.setZero(nx_);
   buildJacobianPattern();
-  buildHessianPattern();
   hess_block_.assign(numIntervals(), Eigen::MatrixXd::Zero(defect_->jacobianCols(), defect_->jacobianCols()));
   node_weight_.assign(nodes_, Eigen::VectorXd::Zero(nx_));
   node_cost_weight_.assign(nodes_, 0.0);
   node_hessian_.setZero(plant_->jacobianCols(), plant_->jacobianCols());
   cost_hessian_.setZero(stride(), stride());
   final_hessian_.setZero(nx_, nx_);
+  buildHessianPattern(std::vector<Eigen::MatrixXd>());  // dense blocks, to evaluate with
+  buildHessianPattern(structuralHessianBlocks());
+  node_jacobian_evals_ = 0;  // count the caller's evaluations, not the pattern's
 }
 
 double DesignCollocation::step(const double* z, int interval) const {
@@ -123,31 +125,6 @@ void DesignCollocation::buildJacobianPattern() {
   addBoundary(problem_.final, defect_rows_ + initial_rows_, knots_ - 1);
   if (num_steps_ > 1)
     for (int i = 0; i < num_steps_; ++i) add(num_cons_ - 1, stepOffset() + i);
-}
-
-void DesignCollocation::buildHessianPattern() {
-  // Interval i's block has the columns [its nodes | p | its step], ascending in z, so its
-  // lower triangle (r >= c) is also the lower triangle of the NLP's Hessian. Neighbours
-  // share a knot, p and (with equal steps) the step: each shared pair is one entry.
-  const int cols = defect_->jacobianCols(), w = s_ * stride();
-  std::unordered_map<long long, int> index;
-  hess_index_.assign(numIntervals(), {});
-  for (int i = 0; i < numIntervals(); ++i) {
-    const auto global = [&](int c) {
-      return c < w ? nodeOffset(firstNode(i)) + c : c < w + np_ ? paramOffset() + c - w : stepColumn(i);
-    };
-    hess_index_[i].reserve(cols * (cols + 1) / 2);
-    for (int r = 0; r < cols; ++r)
-      for (int c = 0; c <= r; ++c) {
-        const long long key = static_cast<long long>(global(r)) * num_vars_ + global(c);
-        const auto [it, added] = index.emplace(key, static_cast<int>(hess_rows_.size()));
-        if (added) {
-          hess_rows_.push_back(global(r));
-          hess_cols_.push_back(global(c));
-        }
-        hess_index_[i].push_back(it->second);
-      }
-  }
 }
 
 bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
@@ -326,13 +303,15 @@ bool DesignCollocation::hessianValues(const double* z, double sigma, const doubl
     const int at = (s_ - 1) * stride();
     hess_block_.back().block(at, at, nx_, nx_) += sigma * final_hessian_;
   }
-  // The lower triangles, summed where neighbours share an entry.
+  // The lower triangles, summed where neighbours share an entry; a structural zero has no
+  // entry (index -1).
   std::fill(values, values + hess_rows_.size(), 0.0);
   for (int i = 0; i < numIntervals(); ++i) {
     const Eigen::MatrixXd& block = hess_block_[i];
     const int* index = hess_index_[i].data();
     for (int r = 0; r < block.rows(); ++r)
-      for (int c = 0; c <= r; ++c) values[*index++] += block(r, c);
+      for (int c = 0; c <= r; ++c, ++index)
+        if (*index >= 0) values[*index] += block(r, c);
   }
   return std::all_of(values, values + hess_rows_.size(), [](double v) { return std::isfinite(v); });
 }

@@ -156,6 +156,9 @@ TEST(IpoptOptions, ValidationNamesTheField) {
   o = IpoptOptions{};
   o.max_iterations = -1;
   EXPECT_THROW(IpoptSolver{o}, std::invalid_argument);
+  o = IpoptOptions{};
+  o.mumps_mem_percent = 0;  // Ipopt's doubling on a MUMPS shortage would never grow it
+  EXPECT_THROW(IpoptSolver{o}, std::invalid_argument);
   EXPECT_EQ(parseRawOption("tol=1e-9"), std::make_pair(std::string("tol"), std::string("1e-9")));
   EXPECT_THROW(parseRawOption("tol"), std::invalid_argument);
   EXPECT_THROW(parseRawOption("=3"), std::invalid_argument);

@@ -63,9 +63,10 @@ class DesignCollocation final : public Nlp {
   bool constraints(const double* z, double* values) override;
   bool jacobianValues(const double* z, double* values) override;
 
-  /// The exact Hessian of the Lagrangian: per interval, a dense lower triangle over its
-  /// nodes, p and its step (the pattern is fixed at construction); the plant's weighted
-  /// Hessian is evaluated once per node, with the weights of every term that touches it.
+  /// The exact Hessian of the Lagrangian: per interval, the lower triangle over its nodes,
+  /// p and its step, without the entries that are structurally zero (found at construction;
+  /// the pattern is fixed then); the plant's weighted Hessian is evaluated once per node,
+  /// with the weights of every term that touches it.
   bool hasHessian() const override { return true; }
   const std::vector<int>& hessianRows() const override { return hess_rows_; }
   const std::vector<int>& hessianCols() const override { return hess_cols_; }
@@ -105,7 +106,8 @@ class DesignCollocation final : public Nlp {
   /// Largest spread (max - min over knots) of each alpha copy; zeros when shared.
   Eigen::VectorXd paramSpread(const double* z) const;
 
-  /// Number of node dynamics evaluations with a Jacobian so far (for tests and benchmarks).
+  /// Number of node dynamics evaluations with a Jacobian since construction (for tests and
+  /// benchmarks).
   long nodeJacobianEvaluations() const { return node_jacobian_evals_; }
 
  private:
@@ -121,7 +123,10 @@ class DesignCollocation final : public Nlp {
   bool updateNodes(const double* z, bool with_jacobian);
   double intervalCost(const double* z, int interval, Eigen::RowVectorXd* gradient);
   void buildJacobianPattern();
-  void buildHessianPattern();
+  // The pattern of each interval's lower triangle, keeping the entries `keep` marks
+  // non-zero (all of them when keep is empty); see design_collocation_hessian_pattern.cpp.
+  void buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep);
+  std::vector<Eigen::MatrixXd> structuralHessianBlocks();
   // The trapezoid cost quadrature's second derivatives (CostQuadrature::kTrapezoid).
   void addTrapezoidCostHessian(int interval, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block);
   // Adds node n's f and l Hessians, with the weights gathered, to its interval's block.
@@ -136,7 +141,7 @@ class DesignCollocation final : public Nlp {
   int defect_rows_, initial_rows_, final_rows_;
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<int> hess_rows_, hess_cols_;
-  std::vector<std::vector<int>> hess_index_;  // per interval: its lower triangle's entries
+  std::vector<std::vector<int>> hess_index_;  // per interval: its lower triangle's entries, or -1
 
   // Workspace, reused across evaluations.
   std::vector<NodeDynamics> node_;

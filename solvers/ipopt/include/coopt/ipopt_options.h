@@ -24,6 +24,10 @@ struct IpoptOptions {
   /// against the 1.2e-8 Ipopt reports). coopt returns the point Ipopt converged to, which
   /// meets the dynamics and lies within 1e-8 max(1, |bound|) of each bound.
   bool honor_original_bounds = false;
+  /// MUMPS's workspace beyond its own estimate, in percent (Ipopt "mumps_mem_percent", whose
+  /// 1000 clears 11 times the estimate at every factorisation: half the solve at K = 320).
+  /// Ipopt doubles it whenever MUMPS runs short, so it must be at least 1.
+  int mumps_mem_percent = 100;
   /// Ipopt's console output, 0 (silent) to 12.
   int print_level = 0;
   /// Any Ipopt option by name, value as text, applied after the fields above.
