@@ -9,7 +9,7 @@ add_library(coopt_core SHARED
   src/constraint_violations.cpp
   src/design_collocation.cpp
   src/design_collocation_scaling.cpp
-  src/design_collocation_hessian_pattern.cpp
+  src/design_collocation_patterns.cpp
   src/hermite_simpson.cpp
   src/interval_defect.cpp
   src/lobatto_defect.cpp

@@ -53,6 +53,8 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem,
   interval_defect_.setZero(defect_->rows());
   interval_cost_row_.setZero(defect_->jacobianCols());
   final_grad_.setZero(nx_);
+  for (int r = 0; r < defect_->rows(); ++r)  // dense until the structural zeros are known
+    for (int c = 0; c < defect_->jacobianCols(); ++c) interval_jacobian_entries_.emplace_back(r, c);
   buildJacobianPattern();
   hess_block_.assign(numIntervals(), Eigen::MatrixXd::Zero(defect_->jacobianCols(), defect_->jacobianCols()));
   node_weight_.assign(nodes_, Eigen::VectorXd::Zero(nx_));
@@ -61,7 +63,8 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem,
   cost_hessian_.setZero(stride(), stride());
   final_hessian_.setZero(nx_, nx_);
   buildHessianPattern(std::vector<Eigen::MatrixXd>());  // dense blocks, to evaluate with
-  buildHessianPattern(structuralHessianBlocks());
+  buildHessianPattern(findStructuralZeros());
+  buildJacobianPattern();
   node_jacobian_evals_ = 0;  // count the caller's evaluations, not the pattern's
 }
 
@@ -107,15 +110,12 @@ void DesignCollocation::buildJacobianPattern() {
     jac_rows_.push_back(r);
     jac_cols_.push_back(c);
   };
-  // Interval i's defects couple its s nodes (adjacent in z), p and its step: a dense block
-  // whose entries are stored row by row in the column order of IntervalDefect.
-  const int rows = defect_->rows();
+  // Interval i's defects couple its s nodes (adjacent in z), p and its step: a block over
+  // the columns of IntervalDefect, the same entries in every interval, stored row by row.
+  const int rows = defect_->rows(), w = s_ * stride();
   for (int i = 0; i < numIntervals(); ++i)
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < s_ * stride(); ++c) add(i * rows + r, nodeOffset(firstNode(i)) + c);
-      for (int c = 0; c < np_; ++c) add(i * rows + r, paramOffset() + c);
-      add(i * rows + r, stepColumn(i));
-    }
+    for (const auto& [r, c] : interval_jacobian_entries_)
+      add(i * rows + r, c < w ? nodeOffset(firstNode(i)) + c : c < w + np_ ? paramOffset() + c - w : stepColumn(i));
   const auto addBoundary = [&](const LinearKnotConstraint& bc, int row0, int knot) {
     for (int r = 0; r < bc.rows(); ++r)
       for (int c = 0; c < nx_; ++c)
@@ -230,8 +230,7 @@ bool DesignCollocation::jacobianValues(const double* z, double* values) {
     if (!defect_->evaluate(z + nodeOffset(first), p, step(z, i), &node_[first], interval_defect_,
                            &interval_jacobian_))
       return false;
-    for (int r = 0; r < interval_jacobian_.rows(); ++r)
-      for (int c = 0; c < interval_jacobian_.cols(); ++c) *out++ = interval_jacobian_(r, c);
+    for (const auto& [r, c] : interval_jacobian_entries_) *out++ = interval_jacobian_(r, c);
   }
   for (const LinearKnotConstraint* bc : {&problem_.initial, &problem_.final})
     for (int r = 0; r < bc->rows(); ++r)

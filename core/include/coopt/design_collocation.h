@@ -25,6 +25,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coopt/collocation_options.h"
@@ -124,9 +125,11 @@ class DesignCollocation final : public Nlp {
   double intervalCost(const double* z, int interval, Eigen::RowVectorXd* gradient);
   void buildJacobianPattern();
   // The pattern of each interval's lower triangle, keeping the entries `keep` marks
-  // non-zero (all of them when keep is empty); see design_collocation_hessian_pattern.cpp.
+  // non-zero (all of them when keep is empty); see design_collocation_patterns.cpp.
   void buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep);
-  std::vector<Eigen::MatrixXd> structuralHessianBlocks();
+  // Sets interval_jacobian_entries_ to the structural non-zeros of an interval Jacobian and
+  // returns those of each interval's Hessian block (empty: keep them all).
+  std::vector<Eigen::MatrixXd> findStructuralZeros();
   // The trapezoid cost quadrature's second derivatives (CostQuadrature::kTrapezoid).
   void addTrapezoidCostHessian(int interval, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block);
   // Adds node n's f and l Hessians, with the weights gathered, to its interval's block.
@@ -140,6 +143,7 @@ class DesignCollocation final : public Nlp {
   int knots_, s_, nodes_, nx_, nu_, np_, base_nx_, num_steps_, num_vars_, num_cons_;
   int defect_rows_, initial_rows_, final_rows_;
   std::vector<int> jac_rows_, jac_cols_;
+  std::vector<std::pair<int, int>> interval_jacobian_entries_;  // (row, col), row by row
   std::vector<int> hess_rows_, hess_cols_;
   std::vector<std::vector<int>> hess_index_;  // per interval: its lower triangle's entries, or -1
 

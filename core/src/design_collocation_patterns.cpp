@@ -1,7 +1,8 @@
-// DesignCollocation's Hessian pattern: which entries of each interval's block can be
-// non-zero. A dense block per interval is always right, but most plants leave many entries
-// structurally zero (the bat's trunk position enters no second derivative: 40 % of each
-// block), and every stored zero costs the linear solver time at each factorisation.
+// DesignCollocation's sparsity patterns: which entries of each interval's Jacobian and
+// Hessian blocks can be non-zero. Dense blocks are always right, but most plants leave many
+// entries structurally zero (the bat's trunk position enters no second derivative: 42 % of
+// the Hessian's entries, and 21 % of the Jacobian's), and every stored zero costs the linear
+// solver time at each factorisation.
 #include <cmath>
 #include <random>
 #include <unordered_map>
@@ -54,32 +55,41 @@ void DesignCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& 
   }
 }
 
-// The blocks' structural non-zeros: every entry that is non-zero in the Hessian of the
-// Lagrangian at a pseudo-random point within the bounds, with random multipliers and
-// sigma = 1. An entry that is not structurally zero vanishes at a random point only by
-// exact cancellation; a branch in a plant that switches a dependence on elsewhere would be
-// missed (the same caveat as active_arguments.h). One point costs one Hessian evaluation
-// at set-up (3 ms of the bat's 6 ms at 81 knots). When no point tried gives a finite
-// Hessian, the blocks stay dense.
-std::vector<Eigen::MatrixXd> DesignCollocation::structuralHessianBlocks() {
+// The structural non-zeros: every entry of an interval Jacobian (in any interval) and of
+// each interval's Hessian block that is non-zero at a pseudo-random point within the
+// bounds, with random multipliers and sigma = 1. An entry that is not structurally zero
+// vanishes at a random point only by exact cancellation; a branch in a plant that switches
+// a dependence on elsewhere would be missed (the same caveat as active_arguments.h). One
+// point costs one Hessian and one Jacobian evaluation at set-up (4 ms of the bat's 8 ms at
+// 81 knots). When no point tried gives finite values, both patterns stay dense.
+std::vector<Eigen::MatrixXd> DesignCollocation::findStructuralZeros() {
   Eigen::VectorXd lo(num_vars_), hi(num_vars_), z(num_vars_), lambda(num_cons_);
   variableBounds(lo, hi);
   std::vector<double> values(hess_rows_.size());
-  std::vector<Eigen::MatrixXd> keep(hess_block_.size());
-  for (size_t i = 0; i < keep.size(); ++i) keep[i].setZero(hess_block_[i].rows(), hess_block_[i].cols());
   std::mt19937 rng(20261215);
   std::normal_distribution<double> normal;
-  int found = 0;
-  for (int attempt = 0; attempt < 6 && found == 0; ++attempt) {
+  for (int attempt = 0; attempt < 6; ++attempt) {
     for (int k = 0; k < num_vars_; ++k) z(k) = somewhereWithin(lo(k), hi(k), rng);
     for (int r = 0; r < num_cons_; ++r) lambda(r) = normal(rng);
     if (!hessianValues(z.data(), 1.0, lambda.data(), values.data())) continue;
-    ++found;
-    for (size_t i = 0; i < keep.size(); ++i) keep[i] += hess_block_[i].cwiseAbs();
+    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(defect_->rows(), defect_->jacobianCols());
+    bool finite = true;
+    for (int i = 0; i < numIntervals() && finite; ++i) {
+      finite = defect_->evaluate(z.data() + nodeOffset(firstNode(i)), params(z.data()), step(z.data(), i),
+                                 &node_[firstNode(i)], interval_defect_, &interval_jacobian_) &&
+               interval_jacobian_.allFinite();
+      jacobian += interval_jacobian_.cwiseAbs();
+    }
+    if (!finite) continue;
+    cached_z_.clear();  // the point is no iterate: evaluate the first one afresh
+    interval_jacobian_entries_.clear();
+    for (int r = 0; r < jacobian.rows(); ++r)
+      for (int c = 0; c < jacobian.cols(); ++c)
+        if (jacobian(r, c) != 0.0) interval_jacobian_entries_.emplace_back(r, c);
+    return hess_block_;  // each interval's Hessian at z: its non-zeros are the ones to keep
   }
-  cached_z_.clear();  // the points are no iterate: evaluate the first one afresh
-  if (found == 0) return {};
-  return keep;
+  cached_z_.clear();
+  return {};
 }
 
 }  // namespace coopt
