@@ -101,7 +101,7 @@ class ManipulatorPlant final : public Plant {
 
   void dynamics(const double* x, const double* u, const double* p, double* xdot) const override {
     Values values;
-    evaluateValues(x, u, p, values);
+    evaluateValues(x, u, p, values, false);
     for (int i = 0; i < kDof; ++i) {
       xdot[i] = x[kDof + i];
       xdot[kDof + i] = values.qdd(i);
@@ -132,7 +132,7 @@ class ManipulatorPlant final : public Plant {
     if ((w.array() == 0.0).all()) return;
     const Packed z(x, u, p);
     Values values;  // qdd and mu are needed to contract each pass, so values come first
-    evaluateValues(x, u, p, values);
+    evaluateValues(x, u, p, values, true);
     const Vector mu = values.inverse * w;
     Mat R = Mat::Zero(), D = Mat::Zero();
     Square G = Square::Zero();
@@ -159,11 +159,16 @@ class ManipulatorPlant final : public Plant {
   struct Values {
     Matrix H, inverse;
     Vector N, tau, qdd;
-    void finish() {
+    // qdd, and H^-1 when the derivatives need it.
+    void finish(bool with_inverse = true) {
       const Eigen::LLT<Matrix> llt(H);
       if (llt.info() != Eigen::Success) {  // not positive definite: no dynamics, say so
         inverse.setConstant(std::numeric_limits<double>::quiet_NaN());
         qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
+        return;
+      }
+      if (!with_inverse) {
+        qdd = llt.solve(tau - N);
         return;
       }
       const Matrix& L = llt.matrixLLT();  // lower triangle: L
@@ -181,11 +186,12 @@ class ManipulatorPlant final : public Plant {
     }
   };
 
-  void evaluateValues(const double* x, const double* u, const double* p, Values& values) const {
+  void evaluateValues(const double* x, const double* u, const double* p, Values& values,
+                      bool with_inverse) const {
     functor_.massMatrix(x, p, values.H);
     functor_.biasForces(x, x + kDof, p, values.N);
     functor_.inputForces(x, x + kDof, u, p, values.tau);
-    values.finish();
+    values.finish(with_inverse);
   }
 
   // The plant's arguments [x | u | p] in each function's packed order.
