@@ -20,13 +20,13 @@
 
 #include <ceres/jet.h>
 
+#include "coopt/functor_plant.h"
 #include "coopt/hessian_jet.h"
-#include "coopt/plant.h"
 
 namespace coopt {
 
 template <typename Functor>
-class AutoDiffPlant final : public Plant {
+class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
  public:
   static constexpr int kStates = Functor::kStates;
   static constexpr int kInputs = Functor::kInputs;
@@ -35,16 +35,8 @@ class AutoDiffPlant final : public Plant {
   using Jet = ceres::Jet<double, kWidth>;
   using HJet = HessianJet<kWidth>;
 
-  explicit AutoDiffPlant(Functor functor = Functor()) : functor_(std::move(functor)) {}
-
-  const Functor& functor() const { return functor_; }
-
-  int numStates() const override { return kStates; }
-  int numInputs() const override { return kInputs; }
-  int numParams() const override { return kParams; }
-  std::vector<std::string> stateNames() const override { return functor_.stateNames(); }
-  std::vector<std::string> inputNames() const override { return functor_.inputNames(); }
-  std::vector<std::string> paramNames() const override { return functor_.paramNames(); }
+  explicit AutoDiffPlant(Functor functor = Functor())
+      : FunctorPlant<Functor, kStates>(std::move(functor)) {}
 
   void dynamics(const double* x, const double* u, const double* p,
                 double* xdot) const override {
@@ -87,7 +79,7 @@ class AutoDiffPlant final : public Plant {
   }
 
  private:
-  Functor functor_;
+  using FunctorPlant<Functor, kStates>::functor_;
 };
 
 }  // namespace coopt

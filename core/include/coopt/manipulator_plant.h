@@ -44,8 +44,8 @@
 #include <Eigen/Core>
 
 #include "coopt/active_arguments.h"
+#include "coopt/functor_plant.h"
 #include "coopt/hessian_jet.h"
-#include "coopt/plant.h"
 #include "coopt/spd_solve.h"
 
 namespace coopt {
@@ -70,7 +70,7 @@ void manipulatorDynamics(const Functor& functor, const T* x, const T* u, const T
 }
 
 template <typename Functor>
-class ManipulatorPlant final : public Plant {
+class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
  public:
   static constexpr int kDof = Functor::kDof, kInputs = Functor::kInputs, kParams = Functor::kParams;
   static constexpr int kStates = 2 * kDof, kWidth = kStates + kInputs + kParams;
@@ -78,7 +78,7 @@ class ManipulatorPlant final : public Plant {
   static constexpr int kMassArgs = kDof + kParams, kBiasArgs = kStates + kParams;
 
   explicit ManipulatorPlant(Functor functor = Functor())
-      : functor_(std::move(functor)),
+      : FunctorPlant<Functor, kStates>(std::move(functor)),
         mass_(detectActiveArguments<kMassArgs>(
             [this](const auto* a) { return mass(a); })),
         bias_(detectActiveArguments<kBiasArgs>(
@@ -86,18 +86,11 @@ class ManipulatorPlant final : public Plant {
         input_(detectActiveArguments<kWidth>(
             [this](const auto* a) { return input(a); })) {}
 
-  const Functor& functor() const { return functor_; }
   /// The arguments each function was found to depend on, in its packed order.
   const ActiveArguments<kMassArgs>& massMatrixArguments() const { return mass_; }
   const ActiveArguments<kBiasArgs>& biasForceArguments() const { return bias_; }
   const ActiveArguments<kWidth>& inputForceArguments() const { return input_; }
 
-  int numStates() const override { return kStates; }
-  int numInputs() const override { return kInputs; }
-  int numParams() const override { return kParams; }
-  std::vector<std::string> stateNames() const override { return functor_.stateNames(); }
-  std::vector<std::string> inputNames() const override { return functor_.inputNames(); }
-  std::vector<std::string> paramNames() const override { return functor_.paramNames(); }
 
   void dynamics(const double* x, const double* u, const double* p, double* xdot) const override {
     Values values;
@@ -338,7 +331,7 @@ class ManipulatorPlant final : public Plant {
         G(column(active.index[k]), column(active.index[l])) += s(k, l);
   }
 
-  Functor functor_;
+  using FunctorPlant<Functor, kStates>::functor_;
   ActiveArguments<kMassArgs> mass_;
   ActiveArguments<kBiasArgs> bias_;
   ActiveArguments<kWidth> input_;
