@@ -109,6 +109,41 @@ TEST(IpoptSolver, SolvesAProjection) {
   EXPECT_EQ(statusName(r.status), "Solve_Succeeded");
 }
 
+// The projection with z_1 <= cap: at cap = 0.5 the bound is active, z = (0.5, 0.5).
+class CappedProjection final : public Projection {
+ public:
+  explicit CappedProjection(double cap) : Projection(1.0), cap_(cap) {}
+  void variableBounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    Projection::variableBounds(lo, hi);
+    hi(1) = cap_;
+  }
+  Eigen::VectorXd initialPoint() const override { return Eigen::Vector2d(0.0, cap_ - 1.0); }
+
+ private:
+  double cap_;
+};
+
+// The multipliers mean what ipopt_solver.h says: F*(cap, rhs) = (rhs - cap - 1)^2 + (cap - 2)^2,
+// so dF*/dcap = -2 = -z_upper and dF*/drhs = -1 = -lambda; and re-solves agree.
+TEST(IpoptSolver, ReturnsTheMultipliersAsSensitivities) {
+  const SolverResult r = [] {
+    CappedProjection nlp(0.5);
+    return IpoptSolver().solve(nlp);
+  }();
+  ASSERT_TRUE(isSuccess(r.status)) << r.message;
+  ASSERT_EQ(r.upper_bound_multipliers.size(), 2);
+  ASSERT_EQ(r.lower_bound_multipliers.size(), 2);
+  ASSERT_EQ(r.constraint_multipliers.size(), 1);
+  EXPECT_NEAR(r.upper_bound_multipliers(1), 2.0, 1e-6);
+  EXPECT_NEAR(r.upper_bound_multipliers(0), 0.0, 1e-6);
+  EXPECT_NEAR(r.lower_bound_multipliers.cwiseAbs().maxCoeff(), 0.0, 1e-6);
+  EXPECT_NEAR(r.constraint_multipliers(0), 1.0, 1e-6);
+  const double delta = 1e-4;
+  CappedProjection above(0.5 + delta), below(0.5 - delta);
+  const double slope = (IpoptSolver().solve(above).objective - IpoptSolver().solve(below).objective) / (2 * delta);
+  EXPECT_NEAR(slope, -r.upper_bound_multipliers(1), 1e-5);
+}
+
 TEST(IpoptSolver, RawOptionsAreTypedAndChecked) {
   Projection nlp(1.0);
   IpoptOptions o;

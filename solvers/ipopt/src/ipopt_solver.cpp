@@ -138,6 +138,9 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
   result.status = fromIpopt(status);
   result.message = statusMessage(result.status);
   result.z = adapter->finalPoint();
+  result.lower_bound_multipliers = adapter->finalLowerBoundMultipliers();
+  result.upper_bound_multipliers = adapter->finalUpperBoundMultipliers();
+  result.constraint_multipliers = adapter->finalConstraintMultipliers();
   result.objective = adapter->finalObjective();
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
   result.objective_evaluations = adapter->objectiveEvaluations();

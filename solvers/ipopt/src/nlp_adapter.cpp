@@ -131,11 +131,14 @@ bool NlpAdapter::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_
 }
 
 void NlpAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
-                                   const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
-                                   const Ipopt::Number*, const Ipopt::Number*,
+                                   const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                                   const Ipopt::Number*, const Ipopt::Number* lambda,
                                    Ipopt::Number obj_value, const Ipopt::IpoptData*,
                                    Ipopt::IpoptCalculatedQuantities*) {
   final_z_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+  final_z_lower_ = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+  final_z_upper_ = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+  final_lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
   final_objective_ = obj_value;
 }
 

@@ -48,6 +48,10 @@ class NlpAdapter final : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
   const Eigen::VectorXd& finalPoint() const { return final_z_; }
+  /// Ipopt's multipliers at the final point, in the NLP's own (unscaled) terms.
+  const Eigen::VectorXd& finalLowerBoundMultipliers() const { return final_z_lower_; }
+  const Eigen::VectorXd& finalUpperBoundMultipliers() const { return final_z_upper_; }
+  const Eigen::VectorXd& finalConstraintMultipliers() const { return final_lambda_; }
   double finalObjective() const { return final_objective_; }
   long objectiveEvaluations() const { return f_evals_; }
   long gradientEvaluations() const { return grad_evals_; }
@@ -61,7 +65,7 @@ class NlpAdapter final : public Ipopt::TNLP {
   Nlp& nlp_;
   bool exact_hessian_;
   const ScaleFactors* scaling_;
-  Eigen::VectorXd final_z_;
+  Eigen::VectorXd final_z_, final_z_lower_, final_z_upper_, final_lambda_;
   double final_objective_ = 0.0;
   double evaluation_seconds_ = 0.0;
   long f_evals_ = 0, grad_evals_ = 0, g_evals_ = 0, jac_evals_ = 0, hess_evals_ = 0;

@@ -24,6 +24,10 @@ struct SolverResult {
   SolverStatus status = SolverStatus::kInternalError;
   std::string message;      ///< statusMessage(status), or what was wrong with an option
   Eigen::VectorXd z;        ///< the last iterate (the solution when isSuccess(status))
+  /// Ipopt's multipliers at z, unscaled, with grad F + J^T lambda - z_lower + z_upper = 0 and
+  /// z_lower, z_upper >= 0: at an optimum, dF*/d(lower bound) = z_lower and
+  /// dF*/d(upper bound) = -z_upper, dF*/d(g_l or g_u of an active row) = -lambda.
+  Eigen::VectorXd lower_bound_multipliers, upper_bound_multipliers, constraint_multipliers;
   double objective = 0.0;
   int iterations = 0;
   double wall_time = 0.0;   ///< seconds spent in Ipopt, evaluations included
