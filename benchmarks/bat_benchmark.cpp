@@ -10,6 +10,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bat_perch/bat_perch.h"
+#include "bat_perch/bat_plant.h"
+#include "coopt/autodiff_plant.h"
 #include "coopt/collocation_options.h"
 #include "coopt/design_collocation.h"
 #include "coopt/plant.h"
@@ -70,6 +72,33 @@ void BM_BatDynamicsHessian(benchmark::State& state) {
   if (!hessian.allFinite()) state.SkipWithError("non-finite Hessian");
 }
 BENCHMARK(BM_BatDynamicsHessian);
+
+// The same Jacobian and Hessian from AutoDiffPlant on the composed dynamics (what the
+// problem used before ManipulatorPlant): the reference the adapter's speed-up is against.
+void BM_BatAutoDiffJacobian(benchmark::State& state) {
+  const coopt::AutoDiffPlant<coopt::bat_perch::BatDynamics> plant;
+  std::array<double, 12> xdot{};
+  Eigen::MatrixXd jacobian(12, 18);
+  for (auto _ : state) {
+    plant.dynamicsJacobian(kState.data(), kInput.data(), kAlpha.data(), xdot.data(), jacobian);
+    benchmark::DoNotOptimize(jacobian.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_BatAutoDiffJacobian);
+
+void BM_BatAutoDiffHessian(benchmark::State& state) {
+  const coopt::AutoDiffPlant<coopt::bat_perch::BatDynamics> plant;
+  std::array<double, 12> weights{};
+  for (int i = 0; i < 12; ++i) weights[i] = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + 0.1 * i);
+  Eigen::MatrixXd hessian(18, 18);
+  for (auto _ : state) {
+    plant.dynamicsHessian(kState.data(), kInput.data(), kAlpha.data(), weights.data(), hessian);
+    benchmark::DoNotOptimize(hessian.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_BatAutoDiffHessian);
 
 // The problem's own initial guess with alpha = kAlpha, packed for nlp, and a second point
 // that differs from it in every entry by a relative 1e-9, so that alternating between the
