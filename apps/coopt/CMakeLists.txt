@@ -1,8 +1,8 @@
 # The solve pipeline (transcribe, solve, verify, record) is a library so tests drive it too.
-add_library(coopt_runner solve_pipeline.cpp solve_summary.cpp problem_description.cpp problem_settings.cpp)
+add_library(coopt_runner solve_args.cpp solve_pipeline.cpp solve_summary.cpp problem_description.cpp problem_settings.cpp)
 add_library(coopt::runner ALIAS coopt_runner)
 target_include_directories(coopt_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(coopt_runner PUBLIC coopt::core coopt::ipopt PRIVATE nlohmann_json::nlohmann_json coopt_warnings)
+target_link_libraries(coopt_runner PUBLIC coopt::core coopt::ipopt CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json coopt_warnings)
 
 # Figures come from apps/plot/coopt_plot.py, run with Debian's Python (which has
 # python3-matplotlib) in preference to whatever python3 is first on PATH.

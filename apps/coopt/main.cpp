@@ -23,6 +23,7 @@
 #include "plot_runner.h"
 #include "problem_settings.h"
 #include "problem_description.h"
+#include "solve_args.h"
 #include "solve_summary.h"
 
 namespace {
@@ -71,18 +72,6 @@ int describe(const coopt::ProblemRegistry& registry, const std::string& name) {
   return kSolved;
 }
 
-struct SolveArgs {
-  std::string problem, out = "results";
-  int knots = 0;
-  std::string transcription, formulation, time_steps, quadrature;  // empty: the problem's default
-  coopt::IpoptOptions ipopt;
-  std::vector<std::string> raw;
-  bool plot = false;
-  std::string init;  // a solution.json to start from
-  std::string config;  // a JSON file of settings
-  std::vector<std::string> set;  // KEY=VALUE settings, after the config file's
-};
-
 // After a failed solve: what is violated, and the last point as DIR/failed.json.
 void reportFailure(const coopt::SolutionRecord& r, const std::string& dir) {
   if (!r.first_non_finite.empty()) std::cerr << "  first non-finite value: " << r.first_non_finite << "\n";
@@ -97,32 +86,14 @@ void reportFailure(const coopt::SolutionRecord& r, const std::string& dir) {
   }
 }
 
-int solve(const coopt::ProblemRegistry& registry, const SolveArgs& a) {
-  const coopt::ProblemEntry* entry = registry.find(a.problem);
-  if (!entry) {
-    std::cerr << "coopt: unknown problem '" << a.problem << "' (coopt list shows the problems)\n";
-    return kBadInput;
-  }
+int solve(const coopt::ProblemRegistry& registry, const coopt::SolveArgs& a) {
   coopt::SolveOutcome outcome;
   coopt::TrajectoryProblem problem;
   try {
-    problem = entry->make();
-    coopt::CollocationOptions c = problem.defaults;
-    coopt::IpoptOptions ipopt = a.ipopt;
-    std::vector<coopt::Setting> settings;
-    if (!a.config.empty()) settings = coopt::readConfigFile(a.config);
-    for (const std::string& s : a.set) settings.push_back(coopt::parseSetting(s));
-    coopt::applySettings(settings, problem, c, ipopt);
-    if (a.knots > 0) c.knots = a.knots;
-    if (!a.transcription.empty()) c.transcription = coopt::parseTranscription(a.transcription);
-    if (!a.formulation.empty()) c.formulation = coopt::parseFormulation(a.formulation);
-    if (!a.time_steps.empty()) c.time_steps = coopt::parseTimeSteps(a.time_steps);
-    if (!a.quadrature.empty()) c.quadrature = coopt::parseQuadrature(a.quadrature);
-    for (const std::string& r : a.raw) ipopt.raw.push_back(coopt::parseRawOption(r));
-    coopt::Trajectory warm_start;
-    if (!a.init.empty()) warm_start = coopt::readSolutionTrajectory(a.init, problem);
-    outcome = coopt::solveProblem(problem, c, ipopt, coopt::VerificationOptions{},
-                                  a.init.empty() ? nullptr : &warm_start);
+    coopt::PreparedSolve prepared = coopt::prepareSolve(registry, a);
+    problem = prepared.problem;
+    outcome = coopt::solveProblem(problem, prepared.collocation, prepared.ipopt, coopt::VerificationOptions{},
+                                  prepared.warm_start ? &*prepared.warm_start : nullptr);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -170,41 +141,14 @@ int main(int argc, char** argv) {
   std::string describe_name;
   describe_cmd->add_option("problem", describe_name, "problem name (see coopt list)")->required();
   CLI::App* solve_cmd = app.add_subcommand("solve", "solve a problem, verify it, write DIR/solution.json and DIR/trajectory.csv");
-  SolveArgs a;
-  solve_cmd->add_option("problem", a.problem, "problem name (see coopt list)")->required();
-  solve_cmd->add_option("--knots", a.knots, "knots K = intervals + 1 (default: the problem's)")
-      ->check(CLI::Range(2, 100000));
-  solve_cmd->add_option("--transcription", a.transcription,
-                        "defects per interval: trapezoid, hermite-simpson, lgl3, lgl4 or lgl5 (default: the problem's)")
-      ->check(CLI::IsMember(coopt::transcriptionNames()));
-  solve_cmd->add_option("--formulation", a.formulation, "shared alpha block or augmented state (default: the problem's)")
-      ->check(CLI::IsMember({"shared", "augmented"}));
-  solve_cmd->add_option("--time-steps", a.time_steps, "equal or free per-interval steps (default: the problem's)")
-      ->check(CLI::IsMember({"equal", "free"}));
-  solve_cmd->add_option("--quadrature", a.quadrature, "running-cost quadrature (default: the problem's)")
-      ->check(CLI::IsMember({"trapezoid", "collocation"}));
+  coopt::SolveArgs a;
+  coopt::addSolveOptions(*solve_cmd, a);
   solve_cmd->add_option("--out", a.out, "output directory")->capture_default_str();
-  solve_cmd->add_option("--set", a.set, "change the problem: KEY=VALUE (repeatable; coopt describe NAME lists the keys)")
-      ->allow_extra_args(false);
-  solve_cmd->add_option("--config", a.config, "a JSON file of settings, applied before --set");
-  solve_cmd->add_option("--init", a.init,
-                        "start from a saved DIR/solution.json of this problem (any mesh or transcription)");
   solve_cmd->add_flag("--plot", a.plot, "also write the figures, the animation and report.html (as coopt plot DIR)");
   CLI::App* plot_cmd = app.add_subcommand("plot", "figures, animation and report.html from DIR/solution.json");
   std::string plot_dir;
   plot_cmd->add_option("dir", plot_dir, "a directory written by coopt solve")->required();
-  solve_cmd->add_option("--tol", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
-  solve_cmd->add_option("--max-iter", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
-  solve_cmd->add_option("--hessian", a.ipopt.hessian_approximation, "Hessian of the Lagrangian: auto (exact when available), exact, limited-memory")
-      ->capture_default_str();
-  solve_cmd->add_option("--scaling", a.ipopt.scaling,
-                        "auto (from the bounds and the guess), gradient-based (Ipopt's own), off")
-      ->capture_default_str();
-  solve_cmd->add_option("--print-level", a.ipopt.print_level, "Ipopt print_level 0..12")
-      ->capture_default_str();
-  solve_cmd->add_option("--ipopt", a.raw, "any Ipopt option, NAME=VALUE (repeatable)")
-      ->allow_extra_args(false);  // one NAME=VALUE per --ipopt, so it never eats the problem name
-  for (CLI::App* command : {list, describe_cmd, solve_cmd})
+  for (CLI::App* command : {list, describe_cmd})
     command->add_option("--plugin", plugins, "a shared library of problems built with COOPT_PLUGIN (repeatable)")
         ->allow_extra_args(false);
   try {
@@ -215,7 +159,7 @@ int main(int argc, char** argv) {
   if (plot_cmd->parsed()) return coopt::runPlot(plot_dir);
   coopt::ProblemRegistry registry;
   try {
-    registry = problemsWith(plugins);
+    registry = problemsWith(solve_cmd->parsed() ? a.plugins : plugins);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;

@@ -1,0 +1,97 @@
+#include "solve_args.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "coopt/solution_reader.h"
+#include "problem_settings.h"
+
+namespace coopt {
+namespace {
+
+// Round-trips a double exactly through text.
+std::string exactText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+void addSolveOptions(CLI::App& c, SolveArgs& a) {
+  c.add_option("problem", a.problem, "problem name (see coopt list)")->required();
+  c.add_option("--plugin", a.plugins, "a shared library of problems built with COOPT_PLUGIN (repeatable)")
+      ->allow_extra_args(false);
+  c.add_option("--knots", a.knots, "knots K = intervals + 1 (default: the problem's)")->check(CLI::Range(2, 100000));
+  c.add_option("--transcription", a.transcription,
+               "defects per interval: trapezoid, hermite-simpson, lgl3, lgl4 or lgl5 (default: the problem's)")
+      ->check(CLI::IsMember(transcriptionNames()));
+  c.add_option("--formulation", a.formulation, "shared alpha block or augmented state (default: the problem's)")
+      ->check(CLI::IsMember({"shared", "augmented"}));
+  c.add_option("--time-steps", a.time_steps, "equal or free per-interval steps (default: the problem's)")
+      ->check(CLI::IsMember({"equal", "free"}));
+  c.add_option("--quadrature", a.quadrature, "running-cost quadrature (default: the problem's)")
+      ->check(CLI::IsMember({"trapezoid", "collocation"}));
+  c.add_option("--set", a.set, "change the problem: KEY=VALUE (repeatable; coopt describe NAME lists the keys)")
+      ->allow_extra_args(false);
+  c.add_option("--config", a.config, "a JSON file of settings, applied before --set");
+  c.add_option("--init", a.init, "start from a saved DIR/solution.json of this problem (any mesh or transcription)");
+  c.add_option("--tol", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
+  c.add_option("--max-iter", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
+  c.add_option("--hessian", a.ipopt.hessian_approximation,
+               "Hessian of the Lagrangian: auto (exact when available), exact, limited-memory")
+      ->capture_default_str();
+  c.add_option("--scaling", a.ipopt.scaling, "auto (from the bounds and the guess), gradient-based (Ipopt's own), off")
+      ->capture_default_str();
+  c.add_option("--print-level", a.ipopt.print_level, "Ipopt print_level 0..12")->capture_default_str();
+  c.add_option("--ipopt", a.raw, "any Ipopt option, NAME=VALUE (repeatable)")
+      ->allow_extra_args(false);  // one NAME=VALUE per --ipopt, so it never eats the problem name
+}
+
+PreparedSolve prepareSolve(const ProblemRegistry& registry, const SolveArgs& a) {
+  const ProblemEntry* entry = registry.find(a.problem);
+  if (!entry) throw std::invalid_argument("unknown problem '" + a.problem + "' (coopt list shows the problems)");
+  PreparedSolve s;
+  s.problem = entry->make();
+  s.collocation = s.problem.defaults;
+  s.ipopt = a.ipopt;
+  std::vector<Setting> settings;
+  if (!a.config.empty()) settings = readConfigFile(a.config);
+  for (const std::string& text : a.set) settings.push_back(parseSetting(text));
+  applySettings(settings, s.problem, s.collocation, s.ipopt);
+  if (a.knots > 0) s.collocation.knots = a.knots;
+  if (!a.transcription.empty()) s.collocation.transcription = parseTranscription(a.transcription);
+  if (!a.formulation.empty()) s.collocation.formulation = parseFormulation(a.formulation);
+  if (!a.time_steps.empty()) s.collocation.time_steps = parseTimeSteps(a.time_steps);
+  if (!a.quadrature.empty()) s.collocation.quadrature = parseQuadrature(a.quadrature);
+  for (const std::string& r : a.raw) s.ipopt.raw.push_back(parseRawOption(r));
+  if (!a.init.empty()) s.warm_start = readSolutionTrajectory(a.init, s.problem);
+  return s;
+}
+
+std::vector<std::string> solveArguments(const SolveArgs& a) {
+  std::vector<std::string> v{a.problem};
+  auto add = [&v](const std::string& flag, const std::string& value) {
+    if (value.empty()) return;
+    v.push_back(flag);
+    v.push_back(value);
+  };
+  for (const std::string& p : a.plugins) add("--plugin", p);
+  if (a.knots > 0) add("--knots", std::to_string(a.knots));
+  add("--transcription", a.transcription);
+  add("--formulation", a.formulation);
+  add("--time-steps", a.time_steps);
+  add("--quadrature", a.quadrature);
+  add("--config", a.config);
+  for (const std::string& s : a.set) add("--set", s);
+  add("--init", a.init);
+  add("--tol", exactText(a.ipopt.tolerance));
+  add("--max-iter", std::to_string(a.ipopt.max_iterations));
+  add("--hessian", a.ipopt.hessian_approximation);
+  add("--scaling", a.ipopt.scaling);
+  add("--print-level", std::to_string(a.ipopt.print_level));
+  for (const std::string& r : a.raw) add("--ipopt", r);
+  return v;
+}
+
+}  // namespace coopt
