@@ -46,6 +46,9 @@ struct TrajectoryProblem {
   std::shared_ptr<const RunningCost> running_cost;  ///< l(x, u); null means none
   std::shared_ptr<const FinalCost> final_cost;      ///< J_f(x_N); null means none
   std::string cost_description;                     ///< e.g. "minimum time t_f", for describe
+  /// A short name for the objective J, for tables and axes (sweeps, Pareto fronts): "t_f"
+  /// for a minimum-time problem; "objective" when nothing better is known.
+  std::string objective_name = "objective";
 
   /// How the problem is solved unless the user says otherwise (knots must be >= 2 here).
   CollocationOptions defaults = CollocationOptions{21};
