@@ -1,0 +1,34 @@
+// sweep_plan.h: a design sweep as a list of study points: parameter P at K values from A to
+// B, each either fixed there (param.P=V) or with one of its bounds moved there
+// (bounds.P=LO:V or V:HI, the other bound kept), each point starting from the one before.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "coopt/trajectory_problem.h"
+#include "study_point.h"
+
+namespace coopt {
+
+enum class SweepMode { kFix, kUpper, kLower };
+
+struct SweepSpec {
+  std::string param;
+  double from = 0.0, to = 0.0;  ///< SI, as the settings
+  int steps = 0;
+  SweepMode mode = SweepMode::kFix;
+};
+
+SweepMode parseSweepMode(const std::string& text);  ///< "fix", "upper" or "lower"
+std::string toString(SweepMode mode);
+
+/// The points of the sweep on `problem` (the problem with the study's own settings). Throws
+/// std::invalid_argument naming what is wrong: an unknown parameter (with those that
+/// exist), steps < 1, from == to with steps > 1, or a value outside the parameter's bounds.
+std::vector<StudyPoint> sweepPoints(const TrajectoryProblem& problem, const SweepSpec& spec);
+
+/// The index of parameter `name` in the problem's plant, or -1.
+int paramIndex(const TrajectoryProblem& problem, const std::string& name);
+
+}  // namespace coopt

@@ -1,0 +1,70 @@
+// A sweep's points and its table's finite-difference slope, without solving.
+#include "sweep_plan.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "mass_rail/mass_rail.h"
+#include "study_table.h"
+
+namespace coopt {
+namespace {
+
+std::string refusal(const TrajectoryProblem& p, const SweepSpec& spec) {
+  try {
+    sweepPoints(p, spec);
+    return "";
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+}
+
+TEST(SweepPlan, EachModeMovesOneThing) {
+  const TrajectoryProblem p = mass_rail::makeProblem();  // mass in [0.5, 2] kg
+  std::vector<StudyPoint> fix = sweepPoints(p, {"mass", 0.5, 2.0, 4, SweepMode::kFix});
+  ASSERT_EQ(fix.size(), 4u);
+  EXPECT_EQ(fix[1].settings, (std::vector<std::string>{"param.mass=1"}));
+  EXPECT_EQ(fix[3].value, 2.0);
+  EXPECT_EQ(fix[0].warm_from, -1);
+  EXPECT_EQ(fix[3].warm_from, 2);
+  EXPECT_EQ(sweepPoints(p, {"mass", 0.5, 2.0, 4, SweepMode::kUpper})[1].settings,
+            (std::vector<std::string>{"bounds.mass=0.5:1"}));
+  EXPECT_EQ(sweepPoints(p, {"mass", 0.5, 2.0, 4, SweepMode::kLower})[1].settings,
+            (std::vector<std::string>{"bounds.mass=1:2"}));
+  EXPECT_EQ(sweepPoints(p, {"mass", 1.0, 1.0, 1, SweepMode::kFix}).size(), 1u);
+}
+
+TEST(SweepPlan, RefusesBadSweepsNamingWhy) {
+  const TrajectoryProblem p = mass_rail::makeProblem();
+  EXPECT_NE(refusal(p, {"mas", 0.5, 1.0, 3, SweepMode::kFix}).find("it has: mass"), std::string::npos);
+  EXPECT_NE(refusal(p, {"mass", 1.0, 1.0, 3, SweepMode::kFix}).find("--from equals --to"), std::string::npos);
+  EXPECT_NE(refusal(p, {"mass", 0.5, 1.0, 0, SweepMode::kFix}).find("--steps 0"), std::string::npos);
+  EXPECT_NE(refusal(p, {"mass", 0.5, 2.5, 3, SweepMode::kFix}).find("2.5 lies outside its bounds"), std::string::npos);
+  EXPECT_NE(refusal(p, {"mass", 0.4, 1.0, 3, SweepMode::kUpper}).find("0.4"), std::string::npos);
+}
+
+PointResult point(double value, double objective, bool verified = true) {
+  PointResult r;
+  r.value = value;
+  r.objective = objective;
+  r.verified = verified;
+  return r;
+}
+
+TEST(StudyTable, SlopesOfTheObjectiveCurve) {
+  // J = v^2 at 1, 2, 3, 4, 5 with 4 failed: central where both neighbours are verified,
+  // one-sided at the ends of a verified run, none at the failed point.
+  const std::vector<double> s =
+      objectiveSlopes({point(1, 1), point(2, 4), point(3, 9), point(4, 0, false), point(5, 25)});
+  EXPECT_DOUBLE_EQ(s[0], 3.0);
+  EXPECT_DOUBLE_EQ(s[1], 4.0);
+  EXPECT_DOUBLE_EQ(s[2], 5.0);
+  EXPECT_TRUE(std::isnan(s[3]));
+  EXPECT_TRUE(std::isnan(s[4]));  // alone: no neighbour to difference with
+}
+
+}  // namespace
+}  // namespace coopt
