@@ -24,6 +24,10 @@ gtest_discover_tests(coopt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 add_test(NAME cli.runs COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.cmake)
 
+# Design sweeps and Pareto fronts on the mass rail: tables, their physics, figures, bad input.
+add_test(NAME cli.studies COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/studies -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/study_test.cmake)
+
 # Bad input and failures: exit status, message, and no good result lost.
 add_test(NAME cli.failures COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/failures -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/failure_test.cmake)

@@ -7,9 +7,12 @@
 //                    [--hessian auto|exact|limited-memory] [--scaling auto|gradient-based|off]
 //                    [--ipopt NAME=VALUE]...
 //   coopt plot DIR
-// Exit status: 0 solved and verified (or plotted), 1 the solver failed, 2 bad input,
-// 3 solved but the re-simulation disagrees with the collocation, 4 solved and written but
-// the figures could not be made.
+//   coopt sweep NAME --param P --from A --to B --steps K [--mode fix|upper|lower] [--out DIR]
+//                    [the solve options]
+//   coopt pareto NAME --objectives F1,F2 --points K [--to EPS_END] [--out DIR] [the solve options]
+// Exit status: 0 solved and verified (or plotted; for a study, every point), 1 the solver
+// failed (a study: at some point), 2 bad input, 3 solved but the re-simulation disagrees
+// with the collocation, 4 solved and written but the figures could not be made.
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -20,15 +23,21 @@
 #include "coopt/plugin.h"
 #include "coopt/problem_registry.h"
 #include "coopt/solution_reader.h"
+#include "exit_code.h"
 #include "plot_runner.h"
 #include "problem_settings.h"
 #include "problem_description.h"
 #include "solve_args.h"
 #include "solve_summary.h"
+#include "study_commands.h"
 
 namespace {
 
-enum ExitCode { kSolved = 0, kSolverFailed = 1, kBadInput = 2, kVerificationFailed = 3, kPlotFailed = 4 };
+using coopt::kBadInput;
+using coopt::kPlotFailed;
+using coopt::kSolved;
+using coopt::kSolverFailed;
+using coopt::kVerificationFailed;
 
 // The built-in problems plus those of each plugin; throws std::invalid_argument.
 coopt::ProblemRegistry problemsWith(const std::vector<std::string>& plugins) {
@@ -148,6 +157,35 @@ int main(int argc, char** argv) {
   CLI::App* plot_cmd = app.add_subcommand("plot", "figures, animation and report.html from DIR/solution.json");
   std::string plot_dir;
   plot_cmd->add_option("dir", plot_dir, "a directory written by coopt solve")->required();
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "solve at each of K values of a design parameter, each from the last: DIR/sweep.csv, DIR/sweep.png");
+  coopt::SolveArgs sweep_args;
+  coopt::SweepSpec sweep;
+  std::string sweep_mode = "fix";
+  coopt::addSolveOptions(*sweep_cmd, sweep_args);
+  sweep_cmd->add_option("--param", sweep.param, "the design parameter to vary")->required();
+  sweep_cmd->add_option("--from", sweep.from, "its first value (SI, as the settings: kg for a mass)")->required();
+  sweep_cmd->add_option("--to", sweep.to, "its last value (SI)")->required();
+  sweep_cmd->add_option("--steps", sweep.steps, "the number of values K, from and to included")->required();
+  sweep_cmd->add_option("--mode", sweep_mode, "fix the parameter at each value, or move its upper or lower bound there")
+      ->check(CLI::IsMember({"fix", "upper", "lower"}))
+      ->capture_default_str();
+  sweep_cmd->add_option("--out", sweep_args.out, "output directory")->capture_default_str();
+  CLI::App* pareto_cmd = app.add_subcommand(
+      "pareto", "a Pareto front by the epsilon-constraint method: DIR/pareto.csv, DIR/pareto.png");
+  coopt::SolveArgs pareto_args;
+  coopt::ParetoSpec pareto;
+  double pareto_to = 0.0;
+  coopt::addSolveOptions(*pareto_cmd, pareto_args);
+  pareto_cmd
+      ->add_option("--objectives", pareto.objectives,
+                   "F1,F2: F1 the problem's objective (its name or 'objective'), F2 peak:<input> or <param>")
+      ->required();
+  pareto_cmd->add_option("--points", pareto.points, "points K on the front, the unconstrained optimum included")
+      ->required();
+  CLI::Option* to_option = pareto_cmd->add_option(
+      "--to", pareto_to, "the last epsilon on F2 (SI; default: a parameter's lower bound, or 10 % of the peak)");
+  pareto_cmd->add_option("--out", pareto_args.out, "output directory")->capture_default_str();
   for (CLI::App* command : {list, describe_cmd})
     command->add_option("--plugin", plugins, "a shared library of problems built with COOPT_PLUGIN (repeatable)")
         ->allow_extra_args(false);
@@ -157,9 +195,12 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? kSolved : kBadInput;
   }
   if (plot_cmd->parsed()) return coopt::runPlot(plot_dir);
+  if (sweep_cmd->parsed()) a = sweep_args;
+  if (pareto_cmd->parsed()) a = pareto_args;
+  if (*to_option) pareto.to = pareto_to;
   coopt::ProblemRegistry registry;
   try {
-    registry = problemsWith(solve_cmd->parsed() ? a.plugins : plugins);
+    registry = problemsWith(list->parsed() || describe_cmd->parsed() ? plugins : a.plugins);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -167,6 +208,11 @@ int main(int argc, char** argv) {
   try {
     if (list->parsed()) return listProblems(registry);
     if (describe_cmd->parsed()) return describe(registry, describe_name);
+    if (sweep_cmd->parsed()) {
+      sweep.mode = coopt::parseSweepMode(sweep_mode);
+      return coopt::runSweep(registry, a, sweep);
+    }
+    if (pareto_cmd->parsed()) return coopt::runPareto(registry, a, pareto);
     return solve(registry, a);
   } catch (const std::exception& e) {  // a plugin's or a library's surprise: say it, don't crash
     std::cerr << "coopt: error: " << e.what() << "\n";

@@ -1,0 +1,123 @@
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+#include "continuation.h"
+#include "exit_code.h"
+#include "plot_runner.h"
+#include "study_commands.h"
+#include "study_table.h"
+
+namespace coopt {
+namespace {
+
+// "F1,F2" into the measure F2; F1 must be the problem's own objective.
+ParetoMeasure parseObjectives(const TrajectoryProblem& problem, const std::string& text) {
+  const size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+    throw std::invalid_argument("--objectives " + text + ": expected two names, F1,F2");
+  const std::string f1 = text.substr(0, comma);
+  if (f1 != "objective" && f1 != problem.objective_name)
+    throw std::invalid_argument("--objectives: the first objective must be " + problem.name + "'s own, '" +
+                                problem.objective_name + "' (or 'objective'), not '" + f1 + "'");
+  return parseMeasure(problem, text.substr(comma + 1));
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+int runPareto(const ProblemRegistry& registry, const SolveArgs& study, const ParetoSpec& spec) {
+  TrajectoryProblem problem;
+  ParetoMeasure measure;
+  try {
+    problem = prepareSolve(registry, study).problem;
+    measure = parseObjectives(problem, spec.objectives);
+    if (spec.points < 2) throw std::invalid_argument("--points " + std::to_string(spec.points) + ": at least 2");
+    if (spec.to) epsilonSetting(measure, problem, *spec.to);  // refuses an end no bound can reach
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  const std::string unit = measure.unit.empty() ? "" : " " + measure.unit;
+  auto describe = [&](const StudyPoint& p) { return measure.name + " <= " + number(p.value) + unit; };
+
+  // Point 0, the unconstrained optimum, says where the front starts.
+  const StudyPoint anchor{0, PointResult::kNaN, {}, -1};
+  SolveOutcome first;
+  try {
+    first = solvePoint(registry, study, anchor, nullptr);
+    if (first.solver.status == SolverStatus::kInvalidOption) throw std::invalid_argument(first.solver.message);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  ParetoRow anchor_row{pointResult(anchor, first, -1)};
+  if (!anchor_row.result.verified) {
+    std::cerr << "coopt: the unconstrained optimum (" << anchor_row.result.status << ", "
+              << (anchor_row.result.converged ? "not verified" : "not converged") << ") gives no front; nothing written\n";
+    return anchor_row.result.converged ? kVerificationFailed : kSolverFailed;
+  }
+  const double start = measureValue(measure, first.record.trajectory);
+  const double end = spec.to ? *spec.to : defaultFrontEnd(measure, problem, start);
+  std::vector<StudyPoint> points;
+  try {
+    if (!(end < start))
+      throw std::invalid_argument((spec.to ? "--to " + number(end) : "the front's end, " + number(end) + unit + ",") +
+                                  " is not below " + measure.name + " at the unconstrained optimum, " +
+                                  number(start) + unit + ": there is no front to trace");
+    points = paretoPoints(problem, measure, start, end, spec.points);
+    checkPoints(registry, study, points);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  anchor_row.result.value = start;
+  anchor_row.f2 = start;
+  std::cout << "pareto " << problem.name << ": " << problem.objective_name << " against " << measure.name << " from "
+            << number(start) << unit << " down to " << number(end) << unit << " in " << points.size() << " points\n";
+  std::cout << pointLine(anchor_row.result, measure.name + " free") << std::endl;
+
+  std::vector<ParetoRow> rows{anchor_row};
+  std::vector<PointResult> results;
+  try {
+    writePointFiles(first.record, pointDirectory(study.out, 0));
+    results = solveInSequence(
+        registry, study, std::vector<StudyPoint>(points.begin() + 1, points.end()), study.out,
+        &first.record.trajectory, 0,
+        [&](const StudyPoint&, const SolveOutcome& o, PointResult&) {
+          rows.push_back({});
+          if (o.record.trajectory.numKnots() > 0) rows.back().f2 = measureValue(measure, o.record.trajectory);
+        },
+        describe);
+  } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  for (size_t i = 0; i < results.size(); ++i) rows[i + 1].result = results[i];
+  markDominated(rows);
+  results.insert(results.begin(), anchor_row.result);
+  try {
+    writeParetoTable(study.out + "/pareto.csv", studyColumns(problem), measure, rows);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  int on_front = 0;
+  for (const ParetoRow& r : rows) on_front += r.onFront();
+  std::cout << "front         " << on_front << " of " << rows.size() << " points (the rest failed or are dominated)\n";
+  std::cout << "wrote         " << study.out << "/pareto.csv and " << study.out << "/points/\n";
+  const int status = studyExitCode(results);
+  if (runStudyPlot("pareto", study.out) != 0) {
+    std::cerr << "coopt: " << study.out << "/pareto.csv is written, but its figure could not be made\n";
+    return status == kSolved ? kPlotFailed : status;
+  }
+  if (status != kSolved) std::cerr << "coopt: not every point of the front was solved and verified (see pareto.csv)\n";
+  return status;
+}
+
+}  // namespace coopt

@@ -1,0 +1,27 @@
+// study_commands.h: `coopt sweep` and `coopt pareto`: plan the points, check them all,
+// solve them in sequence, write the table, plot it. Each returns the exit status (see
+// exit_code.h and studyExitCode): bad input (2) is found before anything is written.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "coopt/problem_registry.h"
+#include "solve_args.h"
+#include "sweep_plan.h"
+
+namespace coopt {
+
+/// DIR/sweep.csv, DIR/sweep.png and DIR/points/NNN/.
+int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec);
+
+struct ParetoSpec {
+  std::string objectives;  ///< "F1,F2"
+  int points = 0;
+  std::optional<double> to;  ///< the last epsilon (SI); default defaultFrontEnd
+};
+
+/// DIR/pareto.csv, DIR/pareto.png and DIR/points/NNN/.
+int runPareto(const ProblemRegistry& registry, const SolveArgs& study, const ParetoSpec& spec);
+
+}  // namespace coopt

@@ -1,0 +1,64 @@
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+#include "continuation.h"
+#include "exit_code.h"
+#include "plot_runner.h"
+#include "study_commands.h"
+#include "study_table.h"
+
+namespace coopt {
+namespace {
+
+std::string display(double si, const TrajectoryProblem& problem) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", si * problem.param_display_scale);
+  return std::string(buf) + (problem.param_unit.empty() ? "" : " " + problem.param_unit);
+}
+
+}  // namespace
+
+int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec) {
+  std::vector<StudyPoint> points;
+  TrajectoryProblem problem;
+  try {
+    problem = prepareSolve(registry, study).problem;
+    points = sweepPoints(problem, spec);
+    checkPoints(registry, study, points);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  std::cout << "sweep " << problem.name << ": " << spec.param << " (" << toString(spec.mode) << ") from "
+            << display(spec.from, problem) << " to " << display(spec.to, problem) << " in " << points.size()
+            << " points\n";
+  std::vector<PointResult> results;
+  try {
+    results = solveInSequence(
+        registry, study, points, study.out, nullptr, -1,
+        [](const StudyPoint&, const SolveOutcome&, PointResult&) {
+          // The solver's dJ*/dP for the swept parameter goes here when SolutionRecord reports it.
+        },
+        [&](const StudyPoint& point) { return spec.param + " = " + display(point.value, problem); });
+  } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  try {
+    writeSweepTable(study.out + "/sweep.csv", studyColumns(problem), spec, results);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  std::cout << "wrote         " << study.out << "/sweep.csv and " << study.out << "/points/\n";
+  const int status = studyExitCode(results);
+  if (runStudyPlot("sweep", study.out) != 0) {
+    std::cerr << "coopt: " << study.out << "/sweep.csv is written, but its figure could not be made\n";
+    return status == kSolved ? kPlotFailed : status;  // a failed point says more than a missing figure
+  }
+  if (status != kSolved) std::cerr << "coopt: not every point of the sweep was solved and verified (see sweep.csv)\n";
+  return status;
+}
+
+}  // namespace coopt
