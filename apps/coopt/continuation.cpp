@@ -19,8 +19,10 @@ void checkPoints(const ProblemRegistry& registry, const SolveArgs& study, const 
   }
 }
 
-void writePointFiles(const SolutionRecord& record, const std::string& dir) {
-  if (record.verified) {
+void writePointFiles(const SolveOutcome& outcome, const std::string& dir) {
+  const SolutionRecord& record = outcome.record;
+  // A failed solve is verified too (to say how far it is from the physics), so both count.
+  if (isSuccess(outcome.solver.status) && record.verified) {
     writeSolutionFiles(record, dir);
     return;
   }
@@ -58,7 +60,7 @@ std::vector<PointResult> solveInSequence(const ProblemRegistry& registry, const 
     if (observe) observe(point, outcome, result);
     std::cout << pointLine(result, describe(point)) << std::endl;
     if (result.converged || outcome.record.trajectory.numKnots() > 0)
-      writePointFiles(outcome.record, pointDirectory(directory, point.index));
+      writePointFiles(outcome, pointDirectory(directory, point.index));
     if (result.verified) {
       last_verified = outcome.record.trajectory;
       last_index = point.index;

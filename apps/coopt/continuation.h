@@ -28,9 +28,10 @@ std::vector<PointResult> solveInSequence(const ProblemRegistry& registry, const 
                                          const Trajectory* start, int start_index, const PointObserver& observe,
                                          const std::function<std::string(const StudyPoint&)>& describe);
 
-/// Writes a point's files: solution.json and trajectory.csv when verified, else its last
-/// point as failed.json (and no stale solution.json from an earlier run beside it).
-void writePointFiles(const SolutionRecord& record, const std::string& point_directory);
+/// Writes a point's files: solution.json and trajectory.csv when it converged and is
+/// verified, else its last point as failed.json (and no stale solution.json from an earlier
+/// run beside it).
+void writePointFiles(const SolveOutcome& outcome, const std::string& point_directory);
 
 /// The line printed for a solved point: index, what it is, status, J, iterations, time.
 std::string pointLine(const PointResult& result, const std::string& what);

@@ -85,7 +85,7 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& study, const Par
   std::vector<ParetoRow> rows{anchor_row};
   std::vector<PointResult> results;
   try {
-    writePointFiles(first.record, pointDirectory(study.out, 0));
+    writePointFiles(first, pointDirectory(study.out, 0));
     results = solveInSequence(
         registry, study, std::vector<StudyPoint>(points.begin() + 1, points.end()), study.out,
         &first.record.trajectory, 0,
