@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -44,6 +45,18 @@ int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const Swee
   } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
+  }
+  // Each earlier point's solution is feasible for a later, looser point, so a later
+  // optimum worse than the best before it is a worse local optimum, not the design's cost:
+  // say so (the table keeps what the solver found).
+  const PointResult* best = nullptr;
+  for (size_t i = 0; eachPointLooser(spec) && i < results.size(); ++i) {
+    const PointResult& now = results[i];
+    if (!now.verified) continue;
+    if (best && now.objective > best->objective + 1e-6 * std::abs(best->objective))
+      std::cerr << "coopt: point " << now.index << " (" << display(now.value, problem) << ") is worse than point "
+                << best->index << " though its bound is looser: a worse local optimum\n";
+    if (!best || now.objective < best->objective) best = &now;
   }
   try {
     writeSweepTable(study.out + "/sweep.csv", studyColumns(problem), spec, results);

@@ -23,6 +23,11 @@ std::string toString(SweepMode mode) {
   return "fix";
 }
 
+bool eachPointLooser(const SweepSpec& spec) {
+  return (spec.mode == SweepMode::kUpper && spec.to > spec.from) ||
+         (spec.mode == SweepMode::kLower && spec.to < spec.from);
+}
+
 int paramIndex(const TrajectoryProblem& problem, const std::string& name) {
   const std::vector<std::string> names = problem.plant->paramNames();
   const auto it = std::find(names.begin(), names.end(), name);

@@ -28,6 +28,11 @@ std::string toString(SweepMode mode);
 /// exist), steps < 1, from == to with steps > 1, or a value outside the parameter's bounds.
 std::vector<StudyPoint> sweepPoints(const TrajectoryProblem& problem, const SweepSpec& spec);
 
+/// Whether each point's constraint is looser than the one before it (an upper bound moving
+/// up, a lower bound moving down): then the earlier solution is feasible for the later
+/// point, and its optimum can only be as good or better.
+bool eachPointLooser(const SweepSpec& spec);
+
 /// The index of parameter `name` in the problem's plant, or -1.
 int paramIndex(const TrajectoryProblem& problem, const std::string& name);
 

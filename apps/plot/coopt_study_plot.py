@@ -117,8 +117,11 @@ def plot_sweep(directory):
         ax.plot(x, [num(r[name]) * scale for r in ok], "o-", label=name)
     ax.set(xlabel=xlabel, ylabel=f"optimal value [{unit}]" if unit else "optimal value",
            title="the other parameters' optima")
-    plain_ticks(ax)
-    ax.legend()
+    if ax.lines:
+        plain_ticks(ax)
+        ax.legend()
+    else:  # one parameter, fixed at each value: nothing else to show
+        ax.text(0.5, 0.5, "no other parameters", transform=ax.transAxes, ha="center", va="center")
 
     ax = axes[2]
     per = f"{yunit} per {unit}" if unit else f"{yunit} per unit"

@@ -46,6 +46,14 @@ TEST(SweepPlan, RefusesBadSweepsNamingWhy) {
   EXPECT_NE(refusal(p, {"mass", 0.4, 1.0, 3, SweepMode::kUpper}).find("0.4"), std::string::npos);
 }
 
+TEST(SweepPlan, KnowsWhenEachPointIsLooser) {
+  EXPECT_TRUE(eachPointLooser({"mass", 0.5, 2.0, 4, SweepMode::kUpper}));   // upper bound rising
+  EXPECT_FALSE(eachPointLooser({"mass", 2.0, 0.5, 4, SweepMode::kUpper}));
+  EXPECT_TRUE(eachPointLooser({"mass", 2.0, 0.5, 4, SweepMode::kLower}));   // lower bound falling
+  EXPECT_FALSE(eachPointLooser({"mass", 0.5, 2.0, 4, SweepMode::kLower}));
+  EXPECT_FALSE(eachPointLooser({"mass", 0.5, 2.0, 4, SweepMode::kFix}));    // no order between fixed values
+}
+
 PointResult point(double value, double objective, bool verified = true) {
   PointResult r;
   r.value = value;
