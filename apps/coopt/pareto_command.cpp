@@ -59,7 +59,8 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& study, const Par
   ParetoRow anchor_row{pointResult(anchor, first, -1)};
   if (!anchor_row.result.verified) {
     std::cerr << "coopt: the unconstrained optimum (" << anchor_row.result.status << ", "
-              << (anchor_row.result.converged ? "not verified" : "not converged") << ") gives no front; nothing written\n";
+              << (anchor_row.result.converged ? "not verified" : "not converged")
+              << ") gives no front; nothing written\n";
     return anchor_row.result.converged ? kVerificationFailed : kSolverFailed;
   }
   const double start = measureValue(measure, first.record.trajectory);

@@ -93,7 +93,8 @@ void writeParetoTable(const std::string& path, const StudyColumns& c, const Pare
   const double scale = param ? c.param_display_scale : 1.0;
   const std::string display_unit = param ? c.param_unit : m.unit;
   std::ostringstream s;
-  s << "index,epsilon,status,verified,dominated,on_front,f1_name,f1,f2_name,f2,f2_unit,f2_display,f2_display_unit,display_unit,display_scale,t_f"
+  s << "index,epsilon,status,verified,dominated,on_front,f1_name,f1,f2_name,f2,f2_unit,f2_display,f2_display_unit,"
+       "display_unit,display_scale,t_f"
     << paramHeader(c) << ",iterations,wall_time,warm_from\n";
   for (const ParetoRow& r : rows) {
     const PointResult& p = r.result;

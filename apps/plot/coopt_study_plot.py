@@ -127,7 +127,8 @@ def plot_sweep(directory):
     per = f"{yunit} per {unit}" if unit else f"{yunit} per unit"
     slope_scale = yscale / scale  # dJ/dP in SI -> display units of both
     ax.plot(x, [num(r["fd_slope"]) * slope_scale for r in ok], "o-", label="slope of the curve (differences)")
-    reported = [(xi, num(r["sensitivity"]) * slope_scale) for xi, r in zip(x, ok) if not math.isnan(num(r["sensitivity"]))]
+    reported = [(xi, num(r["sensitivity"]) * slope_scale) for xi, r in zip(x, ok)
+                if not math.isnan(num(r["sensitivity"]))]
     if reported:
         ax.plot(*zip(*reported), "s", mfc="none", ms=8, label="reported dJ*/dP (multipliers)")
     else:
