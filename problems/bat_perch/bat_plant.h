@@ -9,6 +9,7 @@
 // All quantities are SI (Table A.1 lists grams; they are kilograms here).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -19,17 +20,38 @@
 
 namespace coopt::bat_perch {
 
-struct BatDynamics {
-  static constexpr int kDof = 6, kStates = 12, kInputs = 3, kParams = 3;
+// C is the scalar of the model constants: double in every solve, a Jet only when the
+// sensitivity report differentiates through them (coopt/model_constants.h).
+template <typename C = double>
+struct BatDynamicsT {
+  static constexpr int kDof = 6, kStates = 12, kInputs = 3, kParams = 3, kConstants = 6;
 
   // Table A.1 (SI). The link masses alpha are NOT here: they are design parameters and
   // must arrive as T-typed arguments so that their Jacobian columns are differentiated.
-  double b_lx = 0.1;    // trunk length [m]; also the wings' side
-  double b_ly = 0.04;   // trunk width [m]; also the tail's side
-  double b_lz = 0.04;   // trunk height [m]
-  double c_l = 0.01;    // shifter cube side [m]
-  double m_b = 0.050;   // trunk mass [kg]
-  double gravity = 9.81;  // [m/s^2]; a member so tests can vary it
+  C b_lx = C(0.1);   // trunk length [m]; also the wings' side
+  C b_ly = C(0.04);  // trunk width [m]; also the tail's side
+  C b_lz = C(0.04);  // trunk height [m]
+  C c_l = C(0.01);   // shifter cube side [m]
+  C m_b = C(0.050);  // trunk mass [kg]
+  C gravity = C(9.81); // [m/s^2]
+
+  std::vector<std::string> constantNames() const { return {"b_lx", "b_ly", "b_lz", "c_l", "m_b", "gravity"}; }
+  std::vector<std::string> constantUnits() const { return {"m", "m", "m", "m", "kg", "m/s^2"}; }
+  std::array<double, kConstants> constantValues() const {
+    return {b_lx, b_ly, b_lz, c_l, m_b, gravity};  // used with C = double only
+  }
+  /// A copy whose constants are c, in constantNames() order.
+  template <typename T>
+  BatDynamicsT<T> withConstants(const T* c) const {
+    BatDynamicsT<T> d;
+    d.b_lx = c[0];
+    d.b_ly = c[1];
+    d.b_lz = c[2];
+    d.c_l = c[3];
+    d.m_b = c[4];
+    d.gravity = c[5];
+    return d;
+  }
 
   std::vector<std::string> stateNames() const {
     return {"q_y",  "b_x",  "b_z",  "q_fl",  "q_t",  "q_m",
@@ -48,7 +70,7 @@ struct BatDynamics {
     const T &afl = alpha[0], &at = alpha[1], &am = alpha[2];
     const T sy = sin(qy), cy = cos(qy), sfl = sin(qfl), cfl = cos(qfl), ct = cos(qt);
     const T sty = sin(qt + qy), cty = cos(qt + qy);
-    const double lx = b_lx, ly = b_ly, lz = b_lz;
+    const C lx = b_lx, ly = b_ly, lz = b_lz;
     const T mass = m_b + 2.0 * afl + at + am;  // total mass M
 
     H.setZero();  // H14, H16, H23, H45, H46, H56 vanish
@@ -85,7 +107,7 @@ struct BatDynamics {
     const T &afl = alpha[0], &at = alpha[1], &am = alpha[2];
     const T sy = sin(qy), cy = cos(qy), sfl = sin(qfl), cfl = cos(qfl);
     const T st = sin(qt), ct = cos(qt), sty = sin(qt + qy), cty = cos(qt + qy);
-    const double lx = b_lx, ly = b_ly, g = gravity;
+    const C lx = b_lx, ly = b_ly, g = gravity;
     const T vy2 = vy * vy, vfl2 = vfl * vfl, vt2 = vt * vt;
 
     N(0) = 2.0 * am * qm * vm * vy +
@@ -125,5 +147,7 @@ struct BatDynamics {
     coopt::manipulatorDynamics(*this, x, u, p, xdot);
   }
 };
+
+using BatDynamics = BatDynamicsT<>;
 
 }  // namespace coopt::bat_perch

@@ -12,14 +12,26 @@
 //   x = [x, eta, v],  u = [theta],  p = [h]
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace coopt::brachistochrone {
 
-struct BrachistochroneDynamics {
-  static constexpr int kStates = 3, kInputs = 1, kParams = 1;
-  double gravity = 9.81;  // [m/s^2]
+// C is the constant's scalar: double in a solve, a Jet in the sensitivity report
+// (coopt/model_constants.h).
+template <typename C = double>
+struct BrachistochroneDynamicsT {
+  static constexpr int kStates = 3, kInputs = 1, kParams = 1, kConstants = 1;
+  C gravity = C(9.81);  // [m/s^2]
+
+  std::vector<std::string> constantNames() const { return {"gravity"}; }
+  std::vector<std::string> constantUnits() const { return {"m/s^2"}; }
+  std::array<double, 1> constantValues() const { return {gravity}; }  // used with C = double only
+  template <typename T>
+  BrachistochroneDynamicsT<T> withConstants(const T* c) const {
+    return BrachistochroneDynamicsT<T>{c[0]};
+  }
 
   std::vector<std::string> stateNames() const { return {"x", "eta", "v"}; }
   std::vector<std::string> inputNames() const { return {"theta"}; }
@@ -34,5 +46,7 @@ struct BrachistochroneDynamics {
     xdot[2] = gravity * s;
   }
 };
+
+using BrachistochroneDynamics = BrachistochroneDynamicsT<>;
 
 }  // namespace coopt::brachistochrone

@@ -168,6 +168,51 @@ void expectSecondDerivativesMatch(const TrajectoryProblem& p, const std::string&
 }
 
 // The problem as stated, and augmented: AugmentedPlant over its plant and the padded costs.
+// A plant's model constants (coopt/model_constants.h), made parameters for the sensitivity
+// report: the same dynamics and Jacobian at the plant's own values, and Jet derivatives in
+// the constants against central differences of plants built with other values.
+TEST_P(EveryProblem, ConstantsAsParametersMatchThePlantAndFiniteDifferences) {
+  const TrajectoryProblem p = problem();
+  const Plant& plant = *p.plant;
+  const Eigen::VectorXd c = plant.constantValues();
+  const std::shared_ptr<const Plant> promoted = plant.withConstantsAsParameters();
+  ASSERT_EQ(promoted == nullptr, c.size() == 0);
+  if (!promoted) GTEST_SKIP() << "no model constants";
+  ASSERT_EQ(plant.constantNames().size(), static_cast<size_t>(c.size()));
+  ASSERT_EQ(plant.constantUnits().size(), static_cast<size_t>(c.size()));
+  const int nx = plant.numStates(), nu = plant.numInputs(), np = plant.numParams(), nc = static_cast<int>(c.size());
+  ASSERT_EQ(promoted->numParams(), np + nc);
+  Eigen::VectorXd lo(nx + nu + np), hi(nx + nu + np);
+  lo << p.state_bounds.lower, p.input_bounds.lower, p.param_bounds.lower;
+  hi << p.state_bounds.upper, p.input_bounds.upper, p.param_bounds.upper;
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd w(nx + nu + np);
+    for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = within(lo(i), hi(i), rng);
+    Eigen::VectorXd wc(w.size() + nc);
+    wc << w, c;
+    Eigen::VectorXd f(nx), fc(nx), fp(nx), fm(nx);
+    Eigen::MatrixXd J(nx, nx + nu + np), Jc(nx, nx + nu + np + nc);
+    plant.dynamicsJacobian(w.data(), w.data() + nx, w.data() + nx + nu, f.data(), J);
+    promoted->dynamicsJacobian(wc.data(), wc.data() + nx, wc.data() + nx + nu, fc.data(), Jc);
+    EXPECT_LE((fc - f).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + f.cwiseAbs().maxCoeff()));
+    EXPECT_LE((Jc.leftCols(nx + nu + np) - J).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + J.cwiseAbs().maxCoeff()));
+    for (int j = 0; j < nc; ++j) {
+      const double step = 1e-5 * std::max(std::abs(c(j)), 1e-3);
+      Eigen::VectorXd a = c, b = c;
+      a(j) += step;
+      b(j) -= step;
+      plant.withConstantValues(a)->dynamics(w.data(), w.data() + nx, w.data() + nx + nu, fp.data());
+      plant.withConstantValues(b)->dynamics(w.data(), w.data() + nx, w.data() + nx + nu, fm.data());
+      const Eigen::VectorXd fd = (fp - fm) / (2 * step);
+      // Plus the difference's own rounding, 10 eps |f| / step (c_l = 1 cm: steps of 1e-7 m).
+      for (int r = 0; r < nx; ++r)
+        EXPECT_NEAR(Jc(r, nx + nu + np + j), fd(r), 1e-6 * (1.0 + std::abs(fd(r))) + 10 * kEpsilon * std::abs(f(r)) / step)
+            << "d f(" << plant.stateNames()[r] << ") / d " << plant.constantNames()[j] << ", trial " << trial;
+    }
+  }
+}
+
 TEST_P(EveryProblem, PlantHessianMatchesFiniteDifferences) {
   const TrajectoryProblem p = problem();
   expectSecondDerivativesMatch(p, "shared");

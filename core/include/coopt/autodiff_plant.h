@@ -15,7 +15,10 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <ceres/jet.h>
@@ -25,7 +28,11 @@
 
 namespace coopt {
 
-template <typename Functor>
+/// kHessian = false leaves the second derivatives out: dynamicsHessian() fills NaN, which a
+/// DesignCollocation reads as "cannot be evaluated" (it then keeps its patterns whole). For
+/// wide plants differentiated once, like the sensitivity report's, whose HessianJets would
+/// not fit on the stack.
+template <typename Functor, bool kHessian = true>
 class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
  public:
   static constexpr int kStates = Functor::kStates;
@@ -62,6 +69,34 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
 
   void dynamicsHessian(const double* x, const double* u, const double* p, const double* weights,
                        Eigen::Ref<Eigen::MatrixXd> hessian) const override {
+    if constexpr (!kHessian) {
+      (void)x, (void)u, (void)p, (void)weights;
+      hessian.setConstant(std::numeric_limits<double>::quiet_NaN());
+    } else {
+      weightedHessian(x, u, p, weights, hessian);
+    }
+  }
+
+  std::shared_ptr<const Plant> withConstantValues(const Eigen::VectorXd& values) const override {
+    if constexpr (HasModelConstants<Functor>::value) {
+      if (values.size() != Functor::kConstants)
+        throw std::invalid_argument("withConstantValues: " + std::to_string(values.size()) + " values for " +
+                                    std::to_string(Functor::kConstants) + " constants");
+      return std::make_shared<AutoDiffPlant>(functor_.withConstants(values.data()));
+    }
+    return nullptr;
+  }
+
+  std::shared_ptr<const Plant> withConstantsAsParameters() const override {
+    if constexpr (HasModelConstants<Functor>::value)
+      return std::make_shared<AutoDiffPlant<ConstantsAsParameters<Functor>, false>>(
+          ConstantsAsParameters<Functor>{functor_});
+    return nullptr;
+  }
+
+ private:
+  void weightedHessian(const double* x, const double* u, const double* p, const double* weights,
+                       Eigen::Ref<Eigen::MatrixXd> hessian) const {
     // Seeded in place (Jet(z_i, i) as above): a temporary per entry would copy a whole
     // HessianJet (2.7 KB for the bat).
     std::array<HJet, kWidth> seeded;
@@ -78,7 +113,6 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
       if (weights[r] != 0.0) hessian.noalias() += weights[r] * out[r].h;
   }
 
- private:
   using FunctorPlant<Functor, kStates>::functor_;
 };
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "coopt/model_constants.h"
 #include "coopt/plant.h"
 
 namespace coopt {
@@ -24,6 +25,22 @@ class FunctorPlant : public Plant {
   std::vector<std::string> stateNames() const final { return functor_.stateNames(); }
   std::vector<std::string> inputNames() const final { return functor_.inputNames(); }
   std::vector<std::string> paramNames() const final { return functor_.paramNames(); }
+  std::vector<std::string> constantNames() const final {
+    if constexpr (HasModelConstants<Functor>::value) return functor_.constantNames();
+    return {};
+  }
+  std::vector<std::string> constantUnits() const final {
+    if constexpr (HasModelConstants<Functor>::value) return functor_.constantUnits();
+    return {};
+  }
+  Eigen::VectorXd constantValues() const final {
+    Eigen::VectorXd c;
+    if constexpr (HasModelConstants<Functor>::value) {
+      const auto values = functor_.constantValues();
+      c = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    }
+    return c;
+  }
 
  protected:
   Functor functor_;

@@ -37,6 +37,8 @@
 
 #include <array>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <ceres/jet.h>
@@ -44,6 +46,7 @@
 #include <Eigen/Core>
 
 #include "coopt/active_arguments.h"
+#include "coopt/autodiff_plant.h"
 #include "coopt/functor_plant.h"
 #include "coopt/hessian_jet.h"
 #include "coopt/spd_solve.h"
@@ -68,6 +71,25 @@ void manipulatorDynamics(const Functor& functor, const T* x, const T* u, const T
     xdot[n + i] = qdd(i);
   }
 }
+
+/// ConstantsAsParameters (model_constants.h) for a manipulator-form functor: the composed
+/// dynamics with p' = [p | c], for the sensitivity report.
+template <typename Functor>
+struct ManipulatorConstantsAsParameters {
+  static constexpr int kStates = 2 * Functor::kDof, kInputs = Functor::kInputs;
+  static constexpr int kParams = Functor::kParams + Functor::kConstants;
+
+  Functor functor;
+
+  std::vector<std::string> stateNames() const { return functor.stateNames(); }
+  std::vector<std::string> inputNames() const { return functor.inputNames(); }
+  std::vector<std::string> paramNames() const { return parameterAndConstantNames(functor); }
+
+  template <typename T>
+  void operator()(const T* x, const T* u, const T* p, T* xdot) const {
+    manipulatorDynamics(functor.withConstants(p + Functor::kParams), x, u, p, xdot);
+  }
+};
 
 template <typename Functor>
 class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
@@ -115,6 +137,25 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
     jacobian.setZero();
     for (int i = 0; i < kDof; ++i) jacobian(i, kDof + i) = 1.0;
     jacobian.bottomRows(kDof) = A;
+  }
+
+  // The report differentiates the composed first-order form once, so plain forward mode
+  // over [x | u | p | c] is enough there.
+  std::shared_ptr<const Plant> withConstantValues(const Eigen::VectorXd& values) const override {
+    if constexpr (HasModelConstants<Functor>::value) {
+      if (values.size() != Functor::kConstants)
+        throw std::invalid_argument("withConstantValues: " + std::to_string(values.size()) + " values for " +
+                                    std::to_string(Functor::kConstants) + " constants");
+      return std::make_shared<ManipulatorPlant>(functor_.withConstants(values.data()));
+    }
+    return nullptr;
+  }
+
+  std::shared_ptr<const Plant> withConstantsAsParameters() const override {
+    if constexpr (HasModelConstants<Functor>::value)
+      return std::make_shared<AutoDiffPlant<ManipulatorConstantsAsParameters<Functor>, false>>(
+          ManipulatorConstantsAsParameters<Functor>{functor_});
+    return nullptr;
   }
 
   void dynamicsHessian(const double* x, const double* u, const double* p, const double* weights,

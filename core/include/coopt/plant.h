@@ -31,6 +31,7 @@
 //     collocation can build its sparsity pattern once.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,20 @@ class Plant {
   /// derivatives the exact Hessian of the Lagrangian is built from.
   virtual void dynamicsHessian(const double* x, const double* u, const double* p,
                                const double* weights, Eigen::Ref<Eigen::MatrixXd> hessian) const = 0;
+
+  /// Fixed model constants (not design parameters) the plant can differentiate through,
+  /// for the sensitivity report's dJ*/dc (coopt/model_constants.h); none by default.
+  virtual std::vector<std::string> constantNames() const { return {}; }
+  virtual std::vector<std::string> constantUnits() const { return {}; }
+  virtual Eigen::VectorXd constantValues() const { return {}; }
+  /// The same dynamics with the constants appended to the parameters, p' = [p | c]; null
+  /// when the plant has none. Built once per report, never in a solve.
+  virtual std::shared_ptr<const Plant> withConstantsAsParameters() const { return nullptr; }
+  /// The same plant with other constant values (constantNames() order, same size): what a
+  /// finite-difference check or a what-if re-solve uses. Null when it has none.
+  virtual std::shared_ptr<const Plant> withConstantValues(const Eigen::VectorXd& /*values*/) const {
+    return nullptr;
+  }
 
   int jacobianCols() const { return numStates() + numInputs() + numParams(); }
 };
