@@ -8,6 +8,7 @@ add_library(coopt_core SHARED
   src/collocation_options.cpp
   src/constraint_violations.cpp
   src/design_collocation.cpp
+  src/design_sensitivity.cpp
   src/design_collocation_scaling.cpp
   src/design_collocation_patterns.cpp
   src/hermite_simpson.cpp

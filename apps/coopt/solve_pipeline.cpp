@@ -5,6 +5,7 @@
 #include "coopt/collocated_trajectory.h"
 #include "coopt/constraint_violations.h"
 #include "coopt/design_collocation.h"
+#include "coopt/design_sensitivity.h"
 #include "coopt/residual_error.h"
 
 namespace coopt {
@@ -74,12 +75,20 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   r.param_unit = problem.param_unit;
   r.headline_unit = problem.headline_unit;
   r.param_display_scale = problem.param_display_scale;
+  r.objective_name = problem.objective_name;
+  r.objective_unit = problem.objective_unit;
+  r.objective_display_unit = problem.objective_display_unit;
+  r.objective_display_scale = problem.objective_display_scale;
   r.headline_state = r.state_names[problem.headline_state];
   r.headline_tolerance = problem.headline_tolerance;
   if (out.solver.z.size() != nlp.numVariables()) return out;  // Ipopt stopped before iterating
 
   r.trajectory = nlp.trajectory(out.solver.z.data());
   r.param_spread = nlp.paramSpread(out.solver.z.data());
+  if (isSuccess(out.solver.status))
+    r.sensitivities = designSensitivities(problem, nlp, out.solver.z.data(),
+                                          {out.solver.constraint_multipliers, out.solver.lower_bound_multipliers,
+                                           out.solver.upper_bound_multipliers});
   if (!isSuccess(out.solver.status)) {  // say what is infeasible, and where
     r.violations = largestViolations(nlp, out.solver.z.data());
     r.first_non_finite = nlp.firstNonFinite(out.solver.z.data());

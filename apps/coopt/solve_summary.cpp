@@ -12,6 +12,24 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
+// One line per figure, a design parameter's in the problem's display units (the bat: ms/g),
+// a model constant's per SI unit of the constant.
+void printSensitivities(std::ostream& out, const SolutionRecord& r) {
+  if (r.sensitivities.empty()) return;
+  const std::string objective = r.objective_display_unit.empty() ? r.objective_unit : r.objective_display_unit;
+  out << "sensitivity   d" << r.objective_name << "*/d(bound or constant), first order (from the multipliers):\n";
+  for (const ParameterSensitivity& s : r.sensitivities) {
+    const bool design = s.kind != "model constant";
+    const double scale = design ? r.param_display_scale : 1.0;
+    const std::string unit = design && !r.param_unit.empty() ? r.param_unit : s.unit;
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-10s %-15s %10.5g %-6s %+11.4g %s/%s\n", s.name.c_str(), s.kind.c_str(),
+                  s.value * scale, unit.c_str(), s.derivative * r.objective_display_scale / scale,
+                  objective.empty() ? "1" : objective.c_str(), unit.empty() ? "1" : unit.c_str());
+    out << line;
+  }
+}
+
 }  // namespace
 
 void printSummary(std::ostream& out, const TrajectoryProblem& problem, const SolveOutcome& o) {
@@ -46,6 +64,7 @@ void printSummary(std::ostream& out, const TrajectoryProblem& problem, const Sol
   if (r.options.formulation == ParamFormulation::kAugmented)
     out << "param spread  " << format("%.3g", r.param_spread.maxCoeff() * problem.param_display_scale)
         << " " << problem.param_unit << " (largest max - min over knots)\n";
+  printSensitivities(out, r);
   if (r.verification.max_state_error.size() == 0) return;
   if (!r.residual.per_interval.empty()) {
     size_t worst = 0;

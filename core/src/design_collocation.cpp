@@ -384,6 +384,13 @@ Trajectory DesignCollocation::trajectory(const double* z) const {
   return traj;
 }
 
+std::vector<int> DesignCollocation::parameterColumns(int j) const {
+  if (options_.formulation == ParamFormulation::kShared) return {paramOffset() + j};
+  std::vector<int> columns;
+  for (int n = 0; n < nodes_; ++n) columns.push_back(nodeOffset(n) + base_nx_ + j);
+  return columns;
+}
+
 Eigen::VectorXd DesignCollocation::paramSpread(const double* z) const {
   const int np = original_.plant->numParams();
   Eigen::VectorXd spread = Eigen::VectorXd::Zero(np);

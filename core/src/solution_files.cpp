@@ -42,6 +42,20 @@ json frames(const std::vector<DrawingFrame>& frames) {
   return out;
 }
 
+// Each figure with the unit it is in, e.g. "s/kg" (coopt/design_sensitivity.h).
+json sensitivitiesJson(const SolutionRecord& s) {
+  json out = json::array();
+  for (const ParameterSensitivity& p : s.sensitivities)
+    out.push_back({{"name", p.name},
+                   {"kind", p.kind},
+                   {"value", p.value},
+                   {"unit", p.unit},
+                   {"derivative", p.derivative},
+                   {"derivative_unit", (s.objective_unit.empty() ? "1" : s.objective_unit) + "/" +
+                                           (p.unit.empty() ? "1" : p.unit)}});
+  return out;
+}
+
 json toJson(const SolutionRecord& s) {
   json j;
   j["problem"] = s.problem;
@@ -85,6 +99,9 @@ json toJson(const SolutionRecord& s) {
   j["units"] = {{"states", s.state_units}, {"inputs", s.input_units}, {"params", s.param_units}};
   j["display"] = {{"param_unit", s.param_unit}, {"param_scale", s.param_display_scale},
                   {"headline_unit", s.headline_unit}};
+  j["objective_units"] = {{"name", s.objective_name}, {"unit", s.objective_unit},
+                          {"display_unit", s.objective_display_unit}, {"display_scale", s.objective_display_scale}};
+  j["sensitivities"] = sensitivitiesJson(s);
   if (s.verification.sample_t.size() > 0)
     j["resimulation"] = {{"t", vec(s.verification.sample_t)},
                          {"x", rows(s.verification.sample_x)},

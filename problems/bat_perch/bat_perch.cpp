@@ -64,6 +64,10 @@ TrajectoryProblem makeProblem() {
 
   p.running_cost = std::make_shared<AutoDiffRunningCost<ElapsedTime<12, 3>>>();  // l = 1
   p.cost_description = "minimum time t_f (l = 1, J_f = 0; eq. 4.10)";
+  p.objective_name = "t_f";
+  p.objective_unit = "s";
+  p.objective_display_unit = "ms";
+  p.objective_display_scale = 1e3;
   p.defaults.knots = 81;  // the thesis' N (Drake's num_time_samples)
   p.state_units = {"rad", "m", "m", "rad", "rad", "m", "rad/s", "m/s", "m/s", "rad/s", "rad/s", "m/s"};
   p.input_units = {"N m", "N m", "N"};

@@ -66,6 +66,9 @@ TrajectoryProblem makeProblem() {
   p.final.b = Eigen::Vector2d(kDistance, 1.0);
 
   p.running_cost = std::make_shared<AutoDiffRunningCost<ElapsedTime<3, 1>>>();  // minimum time
+  p.objective_name = "t_f";
+  p.objective_unit = "s";
+  p.objective_display_unit = "s";
   // On the cycloid theta = pi/2 - phi/2 is linear in time, which first-order hold holds
   // exactly; what remains is Hermite-Simpson's fourth-order state error. l = 1 makes the
   // quadrature irrelevant.

@@ -57,6 +57,9 @@ TrajectoryProblem makeProblem() {
   p.final = LinearKnotConstraint{Eigen::Matrix2d::Identity(), Eigen::Vector2d(kDistance, 0.0)};
 
   p.running_cost = std::make_shared<AutoDiffRunningCost<ElapsedTime<2, 1>>>();  // minimum time
+  p.objective_name = "t_f";
+  p.objective_unit = "s";
+  p.objective_display_unit = "s";
   // 21 knots: t_f within ~1e-3 of t* (the FOH switch ramp, see the test). With l = 1 the
   // trapezoid and Simpson quadratures are the same, so the default trapezoid stays.
   p.defaults.knots = 21;

@@ -107,6 +107,17 @@ class DesignCollocation final : public Nlp {
   /// Largest spread (max - min over knots) of each alpha copy; zeros when shared.
   Eigen::VectorXd paramSpread(const double* z) const;
 
+  /// The entries of z holding design parameter j: one in the shared formulation, one per
+  /// node in the augmented (where alpha is part of every node's state).
+  std::vector<int> parameterColumns(int j) const;
+  /// The rows of constraints(): each interval's defects come first, numDefectBlocks() blocks
+  /// of transcribedPlant().numStates() rows each; the boundary and duration rows follow.
+  int numDefectRows() const { return defect_rows_; }
+  int numDefectBlocks() const { return defect_->rows() / nx_; }
+  int defectRow(int interval, int block, int state) const {
+    return interval * defect_->rows() + block * nx_ + state;
+  }
+
   /// Number of node dynamics evaluations with a Jacobian since construction (for tests and
   /// benchmarks).
   long nodeJacobianEvaluations() const { return node_jacobian_evals_; }

@@ -10,6 +10,7 @@
 
 #include "coopt/collocation_options.h"
 #include "coopt/constraint_violations.h"
+#include "coopt/design_sensitivity.h"
 #include "coopt/drawing.h"
 #include "coopt/open_loop_verification.h"
 #include "coopt/residual_error.h"
@@ -32,6 +33,11 @@ struct SolutionRecord {
   Box state_bounds, input_bounds, param_bounds;
   std::string param_unit, headline_unit;  ///< for display: e.g. "g", "rad"
   double param_display_scale = 1.0;
+  std::string objective_name, objective_unit, objective_display_unit;  ///< e.g. "t_f", "s", "ms"
+  double objective_display_scale = 1.0;
+  /// What each design bound and model constant is worth at the optimum (coopt/design_sensitivity.h);
+  /// empty unless the solve succeeded.
+  std::vector<ParameterSensitivity> sensitivities;
   Trajectory trajectory;         ///< SI; t from 0; a row per node (the knots and any interior nodes)
   Eigen::VectorXd param_spread;  ///< max - min of each alpha copy over the knots
   CollocationOptions options;

@@ -46,6 +46,10 @@ struct TrajectoryProblem {
   std::shared_ptr<const RunningCost> running_cost;  ///< l(x, u); null means none
   std::shared_ptr<const FinalCost> final_cost;      ///< J_f(x_N); null means none
   std::string cost_description;                     ///< e.g. "minimum time t_f", for describe
+  std::string objective_name = "J";    ///< the objective's symbol in reports, e.g. "t_f"
+  std::string objective_unit;          ///< its SI unit, e.g. "s"; empty if none
+  std::string objective_display_unit;  ///< for display, e.g. "ms"
+  double objective_display_scale = 1.0;  ///< SI objective times this is shown in objective_display_unit
 
   /// How the problem is solved unless the user says otherwise (knots must be >= 2 here).
   CollocationOptions defaults = CollocationOptions{21};

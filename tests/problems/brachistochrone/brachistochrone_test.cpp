@@ -113,3 +113,31 @@ TEST(Brachistochrone, GuessDoesNotUseTheAnswer) {
 
 }  // namespace
 }  // namespace coopt
+
+namespace coopt {
+namespace {
+
+// The sensitivity report against closed forms. Time scales as 1 / sqrt(g) (substitute
+// v = sqrt(g) v', t = t' / sqrt(g): the collocation equations, equal steps included, keep
+// their form, and no state bound is active), so d t* / d g = -t* / (2 g) holds for the
+// discrete optimum exactly. The free drop is interior: its reduced gradient is ~0.
+TEST(Brachistochrone, SensitivitiesMatchTheTimeScalingAndAnInteriorDrop) {
+  const TrajectoryProblem p = brachistochrone::makeProblem();
+  IpoptOptions ipopt;
+  ipopt.tolerance = 1e-10;
+  const SolveOutcome o = solveProblem(p, p.defaults, ipopt);
+  ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
+  const std::vector<ParameterSensitivity>& s = o.record.sensitivities;
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].name, "drop");
+  EXPECT_EQ(s[0].kind, "interior");
+  EXPECT_LT(std::abs(s[0].derivative), 1e-6);  // s/m, against d t/d h ~ 0.3 s/m off the optimum
+  EXPECT_EQ(s[1].name, "gravity");
+  EXPECT_EQ(s[1].kind, "model constant");
+  EXPECT_EQ(s[1].unit, "m/s^2");
+  const double tf = o.record.trajectory.duration();
+  EXPECT_NEAR(s[1].derivative, -tf / (2 * kGravity), 1e-6 * tf / kGravity);
+}
+
+}  // namespace
+}  // namespace coopt

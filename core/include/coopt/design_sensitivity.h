@@ -1,0 +1,55 @@
+// coopt/design_sensitivity.h: what each design limit and each model constant is worth at an
+// optimum, from the solver's multipliers and one exact Jacobian (no re-solve):
+//
+//   parameter at a bound   dJ*/d(bound) = +z_L (lower) or -z_U (upper), Ipopt's bound
+//                          multiplier (summed over the alpha copies when augmented);
+//   interior parameter     dL/dp, the reduced gradient: ~0 at an optimum, a check;
+//   fixed parameter        dJ*/dp = dL/dp (lo = hi: Ipopt 3.11 returns no multiplier);
+//   model constant c       dJ*/dc = dL/dc = lambda^T dG/dc (the envelope theorem), with the
+//                          plant's constants made parameters (coopt/model_constants.h).
+//
+// L = F + lambda^T G is the Lagrangian with Ipopt's signs (grad F + J^T lambda - z_L + z_U = 0),
+// so each figure is the first-order change of the optimal objective when that one number
+// moves, in SI objective units per SI unit of the number (the bat: s/kg, which is ms/g).
+//
+// Pitfalls:
+//  1. The figures are first-order: a bound whose multiplier is 0 may still start to cost
+//     once it moves far, and a move that changes which bounds are active is not covered.
+//  2. They hold at a local optimum only: report them for converged solves.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "coopt/design_collocation.h"
+#include "coopt/nlp.h"
+#include "coopt/trajectory_problem.h"
+
+namespace coopt {
+
+struct ParameterSensitivity {
+  std::string name;
+  std::string kind;         ///< "lower bound", "upper bound", "interior", "fixed" or "model constant"
+  double value = 0.0;       ///< the parameter's or constant's value (SI)
+  double derivative = 0.0;  ///< dJ*/d(value), SI objective units per SI unit
+  std::string unit;         ///< the value's SI unit, if the problem or plant names it
+};
+
+/// The solver's multipliers at z, unscaled, Ipopt's convention (see above).
+struct Multipliers {
+  Eigen::VectorXd constraints;  ///< lambda, one per constraint
+  Eigen::VectorXd lower, upper;  ///< z_L, z_U >= 0, one per variable
+};
+
+/// grad F + J^T lambda at z (sigma = 1): the Lagrangian's gradient. Throws
+/// std::runtime_error when the NLP cannot be evaluated at z.
+Eigen::VectorXd lagrangianGradient(Nlp& nlp, const double* z, const Eigen::VectorXd& lambda);
+
+/// Every design parameter's figure (see above), then every model constant's. `problem` is
+/// the one `nlp` was built from; z and the multipliers are the solver's at its optimum.
+std::vector<ParameterSensitivity> designSensitivities(const TrajectoryProblem& problem, DesignCollocation& nlp,
+                                                      const double* z, const Multipliers& multipliers);
+
+}  // namespace coopt

@@ -1,0 +1,113 @@
+#include "coopt/design_sensitivity.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace coopt {
+namespace {
+
+double sumAt(const Eigen::VectorXd& v, const std::vector<int>& indices) {
+  double sum = 0.0;
+  for (int i : indices) sum += v(i);
+  return sum;
+}
+
+// The problem with the plant's constants appended to its parameters, each fixed at its value.
+TrajectoryProblem withConstantsAsParameters(const TrajectoryProblem& problem,
+                                            std::shared_ptr<const Plant> promoted) {
+  const Eigen::VectorXd c = problem.plant->constantValues();
+  const Eigen::Index np = problem.plant->numParams(), nc = c.size();
+  TrajectoryProblem q = problem;
+  q.plant = std::move(promoted);
+  q.param_bounds.lower.conservativeResize(np + nc);
+  q.param_bounds.upper.conservativeResize(np + nc);
+  q.param_bounds.lower.tail(nc) = c;
+  q.param_bounds.upper.tail(nc) = c;
+  if (!q.param_units.empty())
+    for (const std::string& unit : problem.plant->constantUnits()) q.param_units.push_back(unit);
+  q.initial_guess = [guess = problem.initial_guess, c](int knots) {
+    Trajectory t = guess(knots);
+    t.p.conservativeResize(t.p.size() + c.size());
+    t.p.tail(c.size()) = c;
+    return t;
+  };
+  return q;
+}
+
+// dJ*/dc for each model constant: the Lagrangian's gradient over the constants' columns of
+// the same transcription with the constants as (fixed) parameters, at the same point and
+// multipliers. The promoted NLP's rows are the original's, except that an augmented one
+// has a defect row per constant copy: c' = 0 there, and moving every copy together keeps
+// those rows at 0, so their multipliers do not enter and are left at 0.
+std::vector<ParameterSensitivity> constantSensitivities(const TrajectoryProblem& problem, DesignCollocation& nlp,
+                                                        const double* z, const Eigen::VectorXd& lambda) {
+  std::shared_ptr<const Plant> promoted_plant = problem.plant->withConstantsAsParameters();
+  if (!promoted_plant) return {};
+  const TrajectoryProblem q = withConstantsAsParameters(problem, promoted_plant);
+  DesignCollocation promoted(q, nlp.options());
+  const Eigen::VectorXd c = problem.plant->constantValues();
+  Trajectory t = nlp.trajectory(z);
+  t.p.conservativeResize(t.p.size() + c.size());
+  t.p.tail(c.size()) = c;
+  const Eigen::VectorXd zq = promoted.pack(t);
+
+  Eigen::VectorXd lq = Eigen::VectorXd::Zero(promoted.numConstraints());
+  const int nx = nlp.transcribedPlant().numStates();
+  for (int i = 0; i < nlp.numIntervals(); ++i)
+    for (int b = 0; b < nlp.numDefectBlocks(); ++b)
+      for (int s = 0; s < nx; ++s) lq(promoted.defectRow(i, b, s)) = lambda(nlp.defectRow(i, b, s));
+  const int others = nlp.numConstraints() - nlp.numDefectRows();
+  lq.tail(others) = lambda.tail(others);
+
+  const Eigen::VectorXd grad = lagrangianGradient(promoted, zq.data(), lq);
+  const std::vector<std::string> names = problem.plant->constantNames(), units = problem.plant->constantUnits();
+  std::vector<ParameterSensitivity> out;
+  const int np = problem.plant->numParams();
+  for (Eigen::Index j = 0; j < c.size(); ++j)
+    out.push_back({names[j], "model constant", c(j), sumAt(grad, promoted.parameterColumns(np + static_cast<int>(j))),
+                   j < static_cast<Eigen::Index>(units.size()) ? units[j] : ""});
+  return out;
+}
+
+}  // namespace
+
+Eigen::VectorXd lagrangianGradient(Nlp& nlp, const double* z, const Eigen::VectorXd& lambda) {
+  Eigen::VectorXd grad(nlp.numVariables());
+  std::vector<double> jac(nlp.jacobianRows().size());
+  if (!nlp.objectiveGradient(z, grad.data()) || !nlp.jacobianValues(z, jac.data()))
+    throw std::runtime_error("the Lagrangian's gradient is not finite at the solution");
+  for (size_t k = 0; k < jac.size(); ++k) grad(nlp.jacobianCols()[k]) += jac[k] * lambda(nlp.jacobianRows()[k]);
+  return grad;
+}
+
+std::vector<ParameterSensitivity> designSensitivities(const TrajectoryProblem& problem, DesignCollocation& nlp,
+                                                      const double* z, const Multipliers& m) {
+  const Eigen::VectorXd grad = lagrangianGradient(nlp, z, m.constraints);
+  const Trajectory t = nlp.trajectory(z);
+  const std::vector<std::string> names = problem.plant->paramNames();
+  std::vector<ParameterSensitivity> out;
+  for (int j = 0; j < problem.plant->numParams(); ++j) {
+    const std::vector<int> columns = nlp.parameterColumns(j);
+    const double lo = problem.param_bounds.lower(j), hi = problem.param_bounds.upper(j), v = t.p(j);
+    // At a bound is where its multiplier outweighs the other's and the value is within
+    // 1e-4 of the range (Ipopt stops ~mu / z_L inside a bound, and the augmented
+    // formulation's copies each carry 1/(nodes) of the multiplier).
+    const double zl = sumAt(m.lower, columns), zu = sumAt(m.upper, columns), near = 1e-4 * (hi - lo);
+    ParameterSensitivity s{names[j], "interior", v, sumAt(grad, columns),
+                           j < static_cast<int>(problem.param_units.size()) ? problem.param_units[j] : ""};
+    if (lo == hi) {
+      s.kind = "fixed";
+    } else if (v - lo <= near && zl >= zu) {
+      s.kind = "lower bound";
+      s.derivative = zl;
+    } else if (hi - v <= near && zu > zl) {
+      s.kind = "upper bound";
+      s.derivative = -zu;
+    }
+    out.push_back(s);
+  }
+  for (ParameterSensitivity& s : constantSensitivities(problem, nlp, z, m.constraints)) out.push_back(std::move(s));
+  return out;
+}
+
+}  // namespace coopt
