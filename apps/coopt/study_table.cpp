@@ -54,7 +54,8 @@ void writeAtomically(const std::string& path, const std::string& text) {
 }  // namespace
 
 StudyColumns studyColumns(const TrajectoryProblem& problem) {
-  return {problem.objective_name, problem.plant->paramNames(), problem.param_unit, problem.param_display_scale};
+  return {problem.objective_name, problem.objective_display_unit, problem.objective_display_scale,
+          problem.plant->paramNames(), problem.param_unit, problem.param_display_scale};
 }
 
 std::vector<double> objectiveSlopes(const std::vector<PointResult>& p) {
@@ -74,13 +75,15 @@ void writeSweepTable(const std::string& path, const StudyColumns& c, const Sweep
                      const std::vector<PointResult>& points) {
   const std::vector<double> slope = objectiveSlopes(points);
   std::ostringstream s;
-  s << "index,param,mode,value,value_display,display_unit,display_scale,status,verified,objective_name,objective,t_f"
+  s << "index,param,mode,value,value_display,display_unit,display_scale,status,verified,objective_name,"
+       "objective_display_unit,objective_display_scale,objective,t_f"
     << paramHeader(c) << ",iterations,wall_time,warm_from,fd_slope,sensitivity\n";
   for (size_t i = 0; i < points.size(); ++i) {
     const PointResult& p = points[i];
     s << p.index << "," << spec.param << "," << toString(spec.mode) << "," << number(p.value) << ","
       << number(p.value * c.param_display_scale) << "," << c.param_unit << "," << number(c.param_display_scale) << ","
-      << p.status << "," << (p.verified ? 1 : 0) << "," << c.objective_name << "," << number(p.objective) << ","
+      << p.status << "," << (p.verified ? 1 : 0) << "," << c.objective_name << "," << c.objective_display_unit << ","
+      << number(c.objective_display_scale) << "," << number(p.objective) << ","
       << number(p.final_time) << paramFields(c, p) << "," << p.iterations << "," << number(p.wall_time) << ","
       << p.warm_from << "," << number(slope[i]) << "," << number(p.sensitivity) << "\n";
   }
@@ -93,17 +96,18 @@ void writeParetoTable(const std::string& path, const StudyColumns& c, const Pare
   const double scale = param ? c.param_display_scale : 1.0;
   const std::string display_unit = param ? c.param_unit : m.unit;
   std::ostringstream s;
-  s << "index,epsilon,status,verified,dominated,on_front,f1_name,f1,f2_name,f2,f2_unit,f2_display,f2_display_unit,"
+  s << "index,epsilon,status,verified,dominated,on_front,f1_name,objective_display_unit,"
+       "objective_display_scale,f1,f2_name,f2,f2_unit,f2_display,f2_display_unit,"
        "display_unit,display_scale,t_f"
     << paramHeader(c) << ",iterations,wall_time,warm_from\n";
   for (const ParetoRow& r : rows) {
     const PointResult& p = r.result;
     s << p.index << "," << number(p.value) << "," << p.status << "," << (p.verified ? 1 : 0) << ","
       << (r.dominated ? 1 : 0) << "," << (r.onFront() ? 1 : 0) << "," << c.objective_name << ","
-      << number(p.objective) << "," << m.name << "," << number(r.f2) << "," << m.unit << "," << number(r.f2 * scale)
-      << "," << display_unit << "," << c.param_unit << "," << number(c.param_display_scale) << ","
-      << number(p.final_time) << paramFields(c, p) << "," << p.iterations << ","
-      << number(p.wall_time) << "," << p.warm_from << "\n";
+      << c.objective_display_unit << "," << number(c.objective_display_scale) << "," << number(p.objective) << ","
+      << m.name << "," << number(r.f2) << "," << m.unit << "," << number(r.f2 * scale) << "," << display_unit << ","
+      << c.param_unit << "," << number(c.param_display_scale) << "," << number(p.final_time) << paramFields(c, p)
+      << "," << p.iterations << "," << number(p.wall_time) << "," << p.warm_from << "\n";
   }
   writeAtomically(path, s.str());
 }

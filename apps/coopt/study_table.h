@@ -16,6 +16,8 @@ namespace coopt {
 /// What the rows of a study share, from the problem.
 struct StudyColumns {
   std::string objective_name;
+  std::string objective_display_unit;  ///< e.g. "ms"; empty: SI
+  double objective_display_scale = 1.0;
   std::vector<std::string> param_names;
   std::string param_unit;  ///< display unit of the parameters, e.g. "g"
   double param_display_scale = 1.0;
@@ -29,12 +31,15 @@ StudyColumns studyColumns(const TrajectoryProblem& problem);
 std::vector<double> objectiveSlopes(const std::vector<PointResult>& points);
 
 /// DIR/sweep.csv: index, param, mode, value (SI), value_display, display_unit,
-/// display_scale, status, verified, objective_name, objective, t_f, one column per
-/// parameter (SI), iterations, wall_time, warm_from, fd_slope, sensitivity.
+/// display_scale, status, verified, objective_name, objective_display_unit,
+/// objective_display_scale, objective (SI), t_f, one column per
+/// parameter (SI), iterations, wall_time, warm_from, fd_slope and sensitivity (both dJ*/dP,
+/// SI: from the curve, and from the solver's report).
 void writeSweepTable(const std::string& path, const StudyColumns& columns, const SweepSpec& spec,
                      const std::vector<PointResult>& points);
 
-/// DIR/pareto.csv: index, epsilon, status, verified, dominated, on_front, f1_name, f1,
+/// DIR/pareto.csv: index, epsilon, status, verified, dominated, on_front, f1_name,
+/// objective_display_unit, objective_display_scale, f1 (SI),
 /// f2_name, f2 (SI), f2_unit, f2_display, f2_display_unit, display_unit, display_scale (of
 /// the parameters), t_f, one column per parameter (SI), iterations, wall_time, warm_from.
 void writeParetoTable(const std::string& path, const StudyColumns& columns, const ParetoMeasure& measure,

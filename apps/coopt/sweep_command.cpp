@@ -38,8 +38,8 @@ int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const Swee
   try {
     results = solveInSequence(
         registry, study, points, study.out, nullptr, -1,
-        [](const StudyPoint&, const SolveOutcome&, PointResult&) {
-          // The solver's dJ*/dP for the swept parameter goes here when SolutionRecord reports it.
+        [&](const StudyPoint&, const SolveOutcome& o, PointResult& r) {
+          if (r.converged) r.sensitivity = sweptSensitivity(spec, o.record.sensitivities);
         },
         [&](const StudyPoint& point) { return spec.param + " = " + display(point.value, problem); });
   } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written

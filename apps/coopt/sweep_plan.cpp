@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,6 +27,17 @@ std::string toString(SweepMode mode) {
 bool eachPointLooser(const SweepSpec& spec) {
   return (spec.mode == SweepMode::kUpper && spec.to > spec.from) ||
          (spec.mode == SweepMode::kLower && spec.to < spec.from);
+}
+
+double sweptSensitivity(const SweepSpec& spec, const std::vector<ParameterSensitivity>& report) {
+  for (const ParameterSensitivity& s : report) {
+    if (s.name != spec.param || s.kind == "model constant") continue;
+    if (s.kind == "fixed") return s.derivative;  // lo = hi: moving the one bound moves the value
+    if (spec.mode == SweepMode::kUpper) return s.kind == "upper bound" ? s.derivative : 0.0;
+    if (spec.mode == SweepMode::kLower) return s.kind == "lower bound" ? s.derivative : 0.0;
+    return std::numeric_limits<double>::quiet_NaN();  // fix mode, yet not fixed: not this sweep's solve
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 int paramIndex(const TrajectoryProblem& problem, const std::string& name) {

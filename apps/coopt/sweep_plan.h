@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "coopt/design_sensitivity.h"
 #include "coopt/trajectory_problem.h"
 #include "study_point.h"
 
@@ -32,6 +33,11 @@ std::vector<StudyPoint> sweepPoints(const TrajectoryProblem& problem, const Swee
 /// up, a lower bound moving down): then the earlier solution is feasible for the later
 /// point, and its optimum can only be as good or better.
 bool eachPointLooser(const SweepSpec& spec);
+
+/// dJ*/d(value) of the swept parameter from a solve's sensitivity report: with `fix` its
+/// derivative as a fixed parameter; with `upper` (`lower`) that bound's multiplier when the
+/// parameter is at it, else 0 (an inactive bound costs nothing). NaN if the report lacks it.
+double sweptSensitivity(const SweepSpec& spec, const std::vector<ParameterSensitivity>& report);
 
 /// The index of parameter `name` in the problem's plant, or -1.
 int paramIndex(const TrajectoryProblem& problem, const std::string& name);

@@ -7,10 +7,10 @@ Usage:
 
 The CSVs are written by `coopt sweep` and `coopt pareto` (apps/coopt/study_table.h); every row
 carries its names and units, so rows merged from several runs plot the same way. Only the
-points whose re-simulation was verified are drawn as results. An objective named t_f is shown
-in ms. Exit status: 0 done; 2 bad input (the CSV missing, empty, or without a column it needs,
-named on stderr); 1 any other failure. The PNG goes to a temporary name and is renamed into
-place. Needs Debian's python3-matplotlib.
+points whose re-simulation was verified are drawn as results. The objective is shown in the
+problem's display unit (objective_display_unit, e.g. ms). Exit status: 0 done; 2 bad input
+(the CSV missing, empty, or without a column it needs, named on stderr); 1 any other failure.
+The PNG goes to a temporary name and is renamed into place. Needs Debian's python3-matplotlib.
 """
 import csv
 import math
@@ -58,9 +58,12 @@ def num(text):
         return math.nan
 
 
-def objective_axis(name):
-    """(label, scale, unit): t_f in ms, anything else in its own (SI) units."""
-    return ("t_f [ms]", 1e3, "ms") if name == "t_f" else (name, 1.0, name)
+def objective_axis(row, name_column):
+    """(label, scale, unit) of the objective, in the problem's display unit (SI if it has none)."""
+    name, unit, scale = row[name_column], row.get("objective_display_unit", ""), num(row.get("objective_display_scale"))
+    if math.isnan(scale):
+        scale = 1.0
+    return (f"{name} [{unit}]" if unit else name), scale, (unit or name)
 
 
 def plain_ticks(ax):
@@ -97,7 +100,7 @@ def plot_sweep(directory):
     first = rows[0]
     param, unit, mode = first["param"], first["display_unit"], first["mode"]
     scale = num(first["display_scale"])
-    ylabel, yscale, yunit = objective_axis(first["objective_name"])
+    ylabel, yscale, yunit = objective_axis(first, "objective_name")
     xlabel = f"{param} ({mode}) [{unit}]" if unit else f"{param} ({mode})"
     x = [num(r["value_display"]) for r in ok]
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
@@ -143,7 +146,7 @@ def plot_sweep(directory):
 def plot_pareto(directory):
     header, rows = read_rows(os.path.join(directory, "pareto.csv"), PARETO_COLUMNS)
     first = rows[0]
-    ylabel, yscale, _ = objective_axis(first["f1_name"])
+    ylabel, yscale, _ = objective_axis(first, "f1_name")
     unit = first["f2_display_unit"]
     xlabel = f"{first['f2_name']} [{unit}]" if unit else first["f2_name"]
     front = sorted((r for r in rows if r["on_front"] == "1"), key=lambda r: num(r["f2"]))

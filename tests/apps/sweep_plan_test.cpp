@@ -54,6 +54,20 @@ TEST(SweepPlan, KnowsWhenEachPointIsLooser) {
   EXPECT_FALSE(eachPointLooser({"mass", 0.5, 2.0, 4, SweepMode::kFix}));    // no order between fixed values
 }
 
+TEST(SweepPlan, ReadsTheSweptParametersSensitivity) {
+  const std::vector<ParameterSensitivity> at_upper{{"mass", "upper bound", 2.0, -0.7, "kg"},
+                                                   {"gravity", "model constant", 9.81, 0.1, "m/s^2"}};
+  const std::vector<ParameterSensitivity> fixed{{"mass", "fixed", 1.0, 1.0, "kg"}};
+  const std::vector<ParameterSensitivity> interior{{"mass", "interior", 1.0, 1e-9, "kg"}};
+  EXPECT_EQ(sweptSensitivity({"mass", 0.5, 2.0, 4, SweepMode::kFix}, fixed), 1.0);
+  EXPECT_EQ(sweptSensitivity({"mass", 0.5, 2.0, 4, SweepMode::kUpper}, at_upper), -0.7);
+  EXPECT_EQ(sweptSensitivity({"mass", 0.5, 2.0, 4, SweepMode::kLower}, at_upper), 0.0);  // the lower bound is free
+  EXPECT_EQ(sweptSensitivity({"mass", 0.5, 2.0, 4, SweepMode::kUpper}, interior), 0.0);
+  EXPECT_EQ(sweptSensitivity({"mass", 0.5, 0.5, 1, SweepMode::kLower}, fixed), 1.0);
+  EXPECT_TRUE(std::isnan(sweptSensitivity({"mass", 0.5, 2.0, 4, SweepMode::kFix}, {})));  // no report
+  EXPECT_TRUE(std::isnan(sweptSensitivity({"gravity", 0.5, 2.0, 4, SweepMode::kFix}, at_upper)));
+}
+
 PointResult point(double value, double objective, bool verified = true) {
   PointResult r;
   r.value = value;
