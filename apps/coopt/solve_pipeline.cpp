@@ -74,6 +74,8 @@ SolveOutcome solveProblem(const TrajectoryProblem& problem, const CollocationOpt
   r.param_unit = problem.param_unit;
   r.headline_unit = problem.headline_unit;
   r.param_display_scale = problem.param_display_scale;
+  r.objective_unit = problem.objective_unit;
+  r.objective_display_scale = problem.objective_display_scale;
   r.headline_state = r.state_names[problem.headline_state];
   r.headline_tolerance = problem.headline_tolerance;
   if (out.solver.z.size() != nlp.numVariables()) return out;  // Ipopt stopped before iterating

@@ -73,6 +73,8 @@ TrajectoryProblem makeProblem() {
   p.headline_unit = "rad";
   p.param_unit = "g";
   p.param_display_scale = 1.0 / kGram;
+  p.objective_unit = "ms";  // the objective is t_f (l = 1)
+  p.objective_display_scale = 1e3;
   p.initial_guess = [masses = p.param_bounds](int knots) { return initialGuess(masses, knots); };
   return p;
 }

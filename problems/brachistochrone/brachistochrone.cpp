@@ -80,6 +80,7 @@ TrajectoryProblem makeProblem() {
   p.headline_unit = "m";
   p.param_unit = "m";
   p.param_display_scale = 1.0;
+  p.objective_unit = "s";  // the objective is t_f
   p.drawing = [eta_max = p.state_bounds.upper(1)](const Eigen::VectorXd& x, const Eigen::VectorXd& params) {
     return drawBrachistochrone(x, params(0), eta_max);
   };

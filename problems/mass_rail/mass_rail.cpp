@@ -72,6 +72,7 @@ TrajectoryProblem makeProblem() {
   p.headline_unit = "m";
   p.param_unit = "kg";
   p.param_display_scale = 1.0;
+  p.objective_unit = "s";  // the objective is t_f
   p.drawing = [lo = p.state_bounds.lower(0), hi = p.state_bounds.upper(0)](const Eigen::VectorXd& x,
                                                                         const Eigen::VectorXd&) {
     return drawMassRail(x, lo, hi);

@@ -32,6 +32,8 @@ struct SolutionRecord {
   Box state_bounds, input_bounds, param_bounds;
   std::string param_unit, headline_unit;  ///< for display: e.g. "g", "rad"
   double param_display_scale = 1.0;
+  std::string objective_unit;  ///< for display, e.g. "ms" (TrajectoryProblem::objective_unit)
+  double objective_display_scale = 1.0;
   Trajectory trajectory;         ///< SI; t from 0; a row per node (the knots and any interior nodes)
   Eigen::VectorXd param_spread;  ///< max - min of each alpha copy over the knots
   CollocationOptions options;

@@ -58,6 +58,8 @@ struct TrajectoryProblem {
   std::string headline_unit;            ///< for display only, e.g. "rad"
   std::string param_unit;               ///< for display only, e.g. "g"
   double param_display_scale = 1.0;     ///< SI value times this is shown in param_unit
+  std::string objective_unit;           ///< for display only, e.g. "ms" for a minimum time
+  double objective_display_scale = 1.0; ///< the objective times this is shown in objective_unit
   /// The continuous problem's optimal objective where a closed form is known (NaN if not);
   /// benchmarks measure the discretisation error against it, nothing else reads it.
   double exact_objective = std::numeric_limits<double>::quiet_NaN();
