@@ -16,6 +16,7 @@ add_library(coopt_core SHARED
   src/open_loop_verification.cpp
   src/plugin_loader.cpp
   src/problem_registry.cpp
+  src/random_guess.cpp
   src/residual_error.cpp
   src/solution_files.cpp
   src/solution_reader.cpp
