@@ -51,3 +51,12 @@ add_test(NAME cli.plot COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt> -DC
          -DPLUGIN=$<TARGET_FILE:coopt_example_pendulum>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/plot_test.cmake)
 set_tests_properties(cli.plot PROPERTIES TIMEOUT 900)
+
+# Multi-start run here and through GNU parallel, merged and compared; its bad input.
+find_program(COOPT_PARALLEL parallel)
+if(NOT COOPT_PARALLEL)
+  set(COOPT_PARALLEL parallel)  # the test then fails and says so; .ci/install-deps installs it
+endif()
+add_test(NAME cli.multistart COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt> -DPARALLEL=${COOPT_PARALLEL}
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/multistart -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/multistart_test.cmake)
+set_tests_properties(cli.multistart PROPERTIES TIMEOUT 900)

@@ -5,26 +5,35 @@
 //                    [--transcription NAME] [--quadrature trapezoid|collocation] [--out DIR] [--plot]
 //                    [--init DIR/solution.json] [--config FILE.json] [--set KEY=VALUE]...
 //                    [--hessian auto|exact|limited-memory] [--scaling auto|gradient-based|off]
-//                    [--ipopt NAME=VALUE]...
+//                    [--ipopt NAME=VALUE]... [--random-guess SEED] [--label KEY=VALUE]...
+//                    [--multistart N [--seed S] [--jobs J] [--emit-jobs FILE]]
+//   coopt merge DIRS... --out DIR
 //   coopt plot DIR
 // Exit status: 0 solved and verified (or plotted), 1 the solver failed, 2 bad input,
 // 3 solved but the re-simulation disagrees with the collocation, 4 solved and written but
 // the figures could not be made.
+#include <algorithm>
+#include <cstdint>
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "coopt/plugin.h"
 #include "coopt/problem_registry.h"
+#include "coopt/random_guess.h"
 #include "coopt/solution_reader.h"
+#include "multistart_command.h"
+#include "outcome_file.h"
 #include "plot_runner.h"
 #include "problem_settings.h"
 #include "problem_description.h"
 #include "solve_args.h"
 #include "solve_summary.h"
+#include "study_merge.h"
 
 namespace {
 
@@ -86,23 +95,26 @@ void reportFailure(const coopt::SolutionRecord& r, const std::string& dir) {
   }
 }
 
-int solve(const coopt::ProblemRegistry& registry, const coopt::SolveArgs& a) {
-  coopt::SolveOutcome outcome;
-  coopt::TrajectoryProblem problem;
-  try {
-    coopt::PreparedSolve prepared = coopt::prepareSolve(registry, a);
-    problem = prepared.problem;
-    outcome = coopt::solveProblem(problem, prepared.collocation, prepared.ipopt, coopt::VerificationOptions{},
-                                  prepared.warm_start ? &*prepared.warm_start : nullptr);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "coopt: " << e.what() << "\n";
-    return kBadInput;
+// What one solve does beyond its SolveArgs: where its guess comes from and its labels.
+struct RunOptions {
+  bool random_guess = false;
+  std::uint64_t seed = 0;
+  std::vector<std::string> labels;  ///< KEY=VALUE
+};
+
+coopt::Labels parseLabels(const std::vector<std::string>& texts) {
+  coopt::Labels labels;
+  for (const std::string& text : texts) {
+    const size_t eq = text.find('=');
+    if (eq == 0 || eq == std::string::npos)
+      throw std::invalid_argument("--label '" + text + "': expected KEY=VALUE");
+    labels[text.substr(0, eq)] = text.substr(eq + 1);
   }
-  coopt::printSummary(std::cout, problem, outcome);
-  if (outcome.solver.status == coopt::SolverStatus::kInvalidOption) {
-    std::cerr << "coopt: " << outcome.solver.message << "\n";
-    return kBadInput;
-  }
+  return labels;
+}
+
+// The solve's exit status once the solver has run: files written, failures reported.
+int finishSolve(const coopt::SolveOutcome& outcome, const coopt::SolveArgs& a) {
   if (!coopt::isSuccess(outcome.solver.status)) {
     std::cerr << "coopt: the solver failed (" << outcome.record.status << "); " << a.out
               << "/solution.json left unchanged\n";
@@ -130,6 +142,37 @@ int solve(const coopt::ProblemRegistry& registry, const coopt::SolveArgs& a) {
   return kSolved;
 }
 
+int solve(const coopt::ProblemRegistry& registry, const coopt::SolveArgs& a, const RunOptions& run) {
+  coopt::SolveOutcome outcome;
+  coopt::TrajectoryProblem problem;
+  coopt::Labels labels;
+  try {
+    labels = parseLabels(run.labels);
+    coopt::PreparedSolve prepared = coopt::prepareSolve(registry, a);
+    problem = prepared.problem;
+    if (run.random_guess) prepared.warm_start = coopt::randomGuess(problem, prepared.collocation.knots, run.seed);
+    outcome = coopt::solveProblem(problem, prepared.collocation, prepared.ipopt, coopt::VerificationOptions{},
+                                  prepared.warm_start ? &*prepared.warm_start : nullptr);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  coopt::printSummary(std::cout, problem, outcome);
+  if (outcome.solver.status == coopt::SolverStatus::kInvalidOption) {
+    std::cerr << "coopt: " << outcome.solver.message << "\n";
+    return kBadInput;
+  }
+  const int code = finishSolve(outcome, a);
+  if (code == kBadInput) return code;  // the output directory cannot be made
+  // The run log, whatever came of the solve (multi-start and merge read it).
+  try {
+    coopt::writeOutcomeFile(outcome.record, code, labels, a.out);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -144,7 +187,32 @@ int main(int argc, char** argv) {
   coopt::SolveArgs a;
   coopt::addSolveOptions(*solve_cmd, a);
   solve_cmd->add_option("--out", a.out, "output directory")->capture_default_str();
-  solve_cmd->add_flag("--plot", a.plot, "also write the figures, the animation and report.html (as coopt plot DIR)");
+  CLI::Option* plot_opt =
+      solve_cmd->add_flag("--plot", a.plot, "also write the figures, the animation and report.html (as coopt plot DIR)");
+  RunOptions run;
+  CLI::Option* random_opt = solve_cmd->add_option(
+      "--random-guess", run.seed, "start from a random guess drawn with this seed from the problem's guess and bounds");
+  CLI::Option* label_opt =
+      solve_cmd->add_option("--label", run.labels, "KEY=VALUE copied into DIR/outcome.json's labels (repeatable)")
+          ->allow_extra_args(false);
+  coopt::MultistartArgs multi;
+  multi.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  CLI::Option* multi_opt =
+      solve_cmd->add_option("--multistart", multi.starts, "solve from N random guesses, each a process; report the optima")
+          ->check(CLI::Range(1, 100000));
+  multi_opt->excludes(random_opt)->excludes(label_opt)->excludes(plot_opt)->excludes(solve_cmd->get_option("--init"));
+  solve_cmd->add_option("--seed", multi.seed, "the multi-start's seed; start i's is drawn from (S, i)")
+      ->capture_default_str()->needs(multi_opt);
+  solve_cmd->add_option("--jobs", multi.jobs, "starts run at a time (default: the hardware threads)")
+      ->check(CLI::Range(1, 4096))->needs(multi_opt);
+  solve_cmd->add_option("--emit-jobs", multi.emit_jobs,
+                        "write the starts as shell commands to FILE (for GNU parallel or Slurm) instead of running them")
+      ->needs(multi_opt);
+  CLI::App* merge_cmd = app.add_subcommand("merge", "gather the outcome.json of a study's jobs and report the study");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  merge_cmd->add_option("dirs", merge_dirs, "job output folders, or folders whose starts/* are")->required();
+  merge_cmd->add_option("--out", merge_out, "where the study's report goes")->required();
   CLI::App* plot_cmd = app.add_subcommand("plot", "figures, animation and report.html from DIR/solution.json");
   std::string plot_dir;
   plot_cmd->add_option("dir", plot_dir, "a directory written by coopt solve")->required();
@@ -157,6 +225,14 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? kSolved : kBadInput;
   }
   if (plot_cmd->parsed()) return coopt::runPlot(plot_dir);
+  if (merge_cmd->parsed()) {
+    try {
+      return coopt::mergeStudies(merge_dirs, merge_out, std::cout);
+    } catch (const std::exception& e) {
+      std::cerr << "coopt: error: " << e.what() << "\n";
+      return kSolverFailed;
+    }
+  }
   coopt::ProblemRegistry registry;
   try {
     registry = problemsWith(solve_cmd->parsed() ? a.plugins : plugins);
@@ -167,7 +243,12 @@ int main(int argc, char** argv) {
   try {
     if (list->parsed()) return listProblems(registry);
     if (describe_cmd->parsed()) return describe(registry, describe_name);
-    return solve(registry, a);
+    run.random_guess = random_opt->count() > 0;
+    if (multi_opt->count()) {
+      multi.max_iter_given = solve_cmd->get_option("--max-iter")->count() > 0;
+      return coopt::runMultistart(registry, a, multi, std::cout);
+    }
+    return solve(registry, a, run);
   } catch (const std::exception& e) {  // a plugin's or a library's surprise: say it, don't crash
     std::cerr << "coopt: error: " << e.what() << "\n";
     return kSolverFailed;

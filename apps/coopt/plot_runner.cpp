@@ -14,19 +14,22 @@ extern char** environ;
 namespace coopt {
 namespace fs = std::filesystem;
 
-std::string plotScript() {
-  if (const char* env = std::getenv("COOPT_PLOT_SCRIPT"); env && *env) return env;
+namespace {
+
+// $env if set, else the installed copy next to the program, else the source tree's.
+std::string findScript(const char* env_name, const std::string& file, const std::string& source) {
+  if (const char* env = std::getenv(env_name); env && *env) return env;
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const fs::path installed = self.parent_path() / ".." / "share" / "coopt" / "coopt_plot.py";
+    const fs::path installed = self.parent_path() / ".." / "share" / "coopt" / file;
     if (fs::exists(installed, ec)) return installed.lexically_normal().string();
   }
-  return COOPT_SOURCE_PLOT_SCRIPT;
+  return source;
 }
 
-int runPlot(const std::string& directory) {
-  const std::string python = COOPT_PYTHON, script = plotScript();
+int runScript(const std::string& script, const std::string& directory) {
+  const std::string python = COOPT_PYTHON;
   if (!fs::exists(script)) {
     std::cerr << "coopt: the plotting module " << script << " is missing\n";
     return 1;
@@ -44,6 +47,17 @@ int runPlot(const std::string& directory) {
   if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status)) return 1;
   const int code = WEXITSTATUS(status);
   return code == 0 || code == 2 ? code : 1;
+}
+
+}  // namespace
+
+std::string plotScript() { return findScript("COOPT_PLOT_SCRIPT", "coopt_plot.py", COOPT_SOURCE_PLOT_SCRIPT); }
+
+int runPlot(const std::string& directory) { return runScript(plotScript(), directory); }
+
+int runMultistartPlot(const std::string& directory) {
+  return runScript(findScript("COOPT_MULTISTART_PLOT_SCRIPT", "multistart_plot.py", COOPT_SOURCE_MULTISTART_PLOT_SCRIPT),
+                   directory);
 }
 
 }  // namespace coopt

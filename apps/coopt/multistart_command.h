@@ -1,0 +1,28 @@
+// multistart_command.h: `coopt solve NAME --multistart N [--seed S] [--jobs J]
+// [--emit-jobs FILE] [--out DIR]` plus every solve option: N starts from random guesses,
+// each a separate `coopt solve` process (multistart.h), run here on J workers or written
+// as a job list, then reported (multistart_report.h).
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "coopt/problem_registry.h"
+#include "solve_args.h"
+
+namespace coopt {
+
+struct MultistartArgs {
+  int starts = 0;
+  std::uint64_t seed = 1;
+  int jobs = 1;           ///< workers here; main defaults it to the hardware threads
+  std::string emit_jobs;  ///< if set, write the job list here instead of running it
+  bool max_iter_given = false;  ///< the user's --max-iter, else kMultistartMaxIter per start
+};
+
+/// Returns the exit status: 2 bad input (nothing is run or written), else that of the
+/// report (multistart_report.h), or 0 once the job list is written.
+int runMultistart(const ProblemRegistry& registry, SolveArgs args, const MultistartArgs& m, std::ostream& out);
+
+}  // namespace coopt

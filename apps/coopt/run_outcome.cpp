@@ -1,0 +1,124 @@
+#include "run_outcome.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace coopt {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+template <typename T>
+T field(const Json& j, const char* name, const std::string& file) {
+  if (!j.contains(name)) throw std::invalid_argument(file + ": no field '" + name + "'");
+  try {
+    return j.at(name).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument(file + ": field '" + name + "' is malformed");
+  }
+}
+
+// null is an unbounded side (outcome_file.cpp writes an infinite bound so).
+double boundOrInfinity(const Json& b, double infinity) { return b.is_null() ? infinity : b.get<double>(); }
+
+void readDesign(const Json& j, const std::string& file, RunOutcome& o) {
+  const Json params = field<Json>(j, "params", file), bounds = field<Json>(j, "param_bounds", file);
+  if (!params.is_object() || !bounds.is_object()) throw std::invalid_argument(file + ": params or param_bounds is not an object");
+  const auto n = static_cast<Eigen::Index>(params.size());
+  o.params.resize(n);
+  o.param_lower.resize(n);
+  o.param_upper.resize(n);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Eigen::Index i = 0;
+  for (const auto& [name, value] : params.items()) {
+    o.param_names.push_back(name);
+    const Json b = bounds.contains(name) ? bounds.at(name) : Json();
+    if (!value.is_number() || !b.is_array() || b.size() != 2)
+      throw std::invalid_argument(file + ": parameter '" + name + "' has no value or no bounds");
+    o.params(i) = value.get<double>();
+    o.param_lower(i) = boundOrInfinity(b[0], -kInf);
+    o.param_upper(i) = boundOrInfinity(b[1], kInf);
+    ++i;
+  }
+}
+
+}  // namespace
+
+RunOutcome readOutcomeFile(const std::string& directory) {
+  const std::string file = (fs::path(directory) / "outcome.json").string();
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument(file + ": no such file (not a folder written by coopt solve)");
+  Json j;
+  try {
+    j = Json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument(file + ": is not JSON");
+  }
+  if (!j.is_object()) throw std::invalid_argument(file + ": is not a JSON object");
+  RunOutcome o;
+  o.dir = fs::absolute(directory).lexically_normal().string();
+  if (!o.dir.empty() && o.dir.back() == '/') o.dir.pop_back();
+  o.problem = field<std::string>(j, "problem", file);
+  o.status = field<std::string>(j, "status", file);
+  o.exit_code = field<int>(j, "exit_code", file);
+  o.verified = field<bool>(j, "verified", file);
+  // A failed run's objective may be NaN, which JSON writes as null.
+  const Json objective = field<Json>(j, "objective", file);
+  o.objective = objective.is_number() ? objective.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  o.final_time = field<double>(j, "final_time", file);
+  o.wall_time = field<double>(j, "wall_time", file);
+  o.iterations = field<int>(j, "iterations", file);
+  const Json headline = field<Json>(j, "headline_error", file);
+  o.headline_error = headline.is_number() ? headline.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  o.objective_unit = field<std::string>(j, "objective_unit", file);
+  o.objective_display_scale = field<double>(j, "objective_display_scale", file);
+  o.param_unit = field<std::string>(j, "param_unit", file);
+  o.param_display_scale = field<double>(j, "param_display_scale", file);
+  readDesign(j, file, o);
+  const Json labels = field<Json>(j, "labels", file);
+  if (!labels.is_object()) throw std::invalid_argument(file + ": labels is not an object");
+  for (const auto& [key, value] : labels.items()) {
+    if (!value.is_string()) throw std::invalid_argument(file + ": label '" + key + "' is not a string");
+    o.labels[key] = value.get<std::string>();
+  }
+  return o;
+}
+
+std::vector<RunOutcome> collectOutcomes(const std::vector<std::string>& directories, int& missing) {
+  std::vector<RunOutcome> outcomes;
+  missing = 0;
+  for (const std::string& dir : directories) {
+    std::error_code ec;
+    if (fs::exists(fs::path(dir) / "outcome.json", ec)) {
+      outcomes.push_back(readOutcomeFile(dir));
+      continue;
+    }
+    const fs::path starts = fs::path(dir) / "starts";
+    if (!fs::is_directory(starts, ec))
+      throw std::invalid_argument(dir + ": no outcome.json, and no starts/ folder of them (not a folder written by coopt solve)");
+    std::vector<fs::path> subfolders;
+    for (const fs::directory_entry& e : fs::directory_iterator(starts, ec))
+      if (e.is_directory()) subfolders.push_back(e.path());
+    std::sort(subfolders.begin(), subfolders.end());
+    int found = 0;
+    for (const fs::path& sub : subfolders) {
+      if (fs::exists(sub / "outcome.json", ec)) {
+        outcomes.push_back(readOutcomeFile(sub.string()));
+        ++found;
+      } else {
+        ++missing;
+      }
+    }
+    if (found == 0) throw std::invalid_argument(dir + ": no outcome.json in any of " + starts.string() + "/*");
+  }
+  std::sort(outcomes.begin(), outcomes.end(), [](const RunOutcome& a, const RunOutcome& b) { return a.dir < b.dir; });
+  return outcomes;
+}
+
+}  // namespace coopt

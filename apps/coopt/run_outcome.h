@@ -1,0 +1,41 @@
+// run_outcome.h: DIR/outcome.json (outcome_file.h) read back, for the studies that gather
+// many runs (multi-start, and later sweeps and Pareto fronts) and for `coopt merge`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "outcome_file.h"
+
+namespace coopt {
+
+struct RunOutcome {
+  std::string dir;  ///< the folder holding outcome.json, absolute
+  std::string problem, status;
+  int exit_code = 0;
+  bool verified = false;
+  double objective = 0.0, final_time = 0.0, wall_time = 0.0, headline_error = 0.0;
+  int iterations = 0;
+  std::string objective_unit, param_unit;
+  double objective_display_scale = 1.0, param_display_scale = 1.0;
+  std::vector<std::string> param_names;
+  Eigen::VectorXd params, param_lower, param_upper;  ///< SI; an unbounded side is +-infinity
+  Labels labels;
+
+  /// The solver converged (exit 0 solved and verified, or 3 solved but not verified).
+  bool converged() const { return exit_code == 0 || exit_code == 3; }
+};
+
+/// Reads DIR/outcome.json; throws std::invalid_argument naming the file and what is
+/// missing or malformed.
+RunOutcome readOutcomeFile(const std::string& directory);
+
+/// The outcomes of each folder: its own outcome.json, else those of its starts/*
+/// subfolders (a study's output folder). Throws std::invalid_argument for a folder with
+/// neither. missing counts the starts/* subfolders without one (a start that ended in bad
+/// input writes none). Sorted by folder.
+std::vector<RunOutcome> collectOutcomes(const std::vector<std::string>& directories, int& missing);
+
+}  // namespace coopt
