@@ -200,6 +200,7 @@ int main(int argc, char** argv) {
   CLI::Option* multi_opt =
       solve_cmd->add_option("--multistart", multi.starts, "solve from N random guesses, each a process; report the optima")
           ->check(CLI::Range(1, 100000));
+  random_opt->excludes(solve_cmd->get_option("--init"));  // one guess or the other, never both silently
   multi_opt->excludes(random_opt)->excludes(label_opt)->excludes(plot_opt)->excludes(solve_cmd->get_option("--init"));
   solve_cmd->add_option("--seed", multi.seed, "the multi-start's seed; start i's is drawn from (S, i)")
       ->capture_default_str()->needs(multi_opt);

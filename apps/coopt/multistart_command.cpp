@@ -23,7 +23,7 @@ void printHowToRun(std::ostream& out, const std::string& file, size_t jobs, cons
       << "                sbatch --array=1-" << jobs << " --wrap 'sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << list
       << " | bash'\n"
       << "              then gather them:\n"
-      << "                coopt merge " << shellQuote(dir) << " --out " << shellQuote(dir) << "\n";
+      << "                " << shellQuote(currentProgram()) << " merge " << shellQuote(dir) << " --out " << shellQuote(dir) << "\n";
 }
 
 }  // namespace

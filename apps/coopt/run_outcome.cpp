@@ -94,14 +94,15 @@ std::vector<RunOutcome> collectOutcomes(const std::vector<std::string>& director
   std::vector<RunOutcome> outcomes;
   missing = 0;
   for (const std::string& dir : directories) {
+    // A study's folder first: its own outcome.json, if any, is a single solve's, made there earlier.
     std::error_code ec;
-    if (fs::exists(fs::path(dir) / "outcome.json", ec)) {
+    const fs::path starts = fs::path(dir) / "starts";
+    if (!fs::is_directory(starts, ec)) {
+      if (!fs::exists(fs::path(dir) / "outcome.json", ec))
+        throw std::invalid_argument(dir + ": no outcome.json, and no starts/ folder of them (not a folder written by coopt solve)");
       outcomes.push_back(readOutcomeFile(dir));
       continue;
     }
-    const fs::path starts = fs::path(dir) / "starts";
-    if (!fs::is_directory(starts, ec))
-      throw std::invalid_argument(dir + ": no outcome.json, and no starts/ folder of them (not a folder written by coopt solve)");
     std::vector<fs::path> subfolders;
     for (const fs::directory_entry& e : fs::directory_iterator(starts, ec))
       if (e.is_directory()) subfolders.push_back(e.path());

@@ -32,8 +32,8 @@ struct RunOutcome {
 /// missing or malformed.
 RunOutcome readOutcomeFile(const std::string& directory);
 
-/// The outcomes of each folder: its own outcome.json, else those of its starts/*
-/// subfolders (a study's output folder). Throws std::invalid_argument for a folder with
+/// The outcomes of each folder: those of its starts/* subfolders if it has them (a study's
+/// output folder), else its own outcome.json (a job's). Throws std::invalid_argument for a folder with
 /// neither. missing counts the starts/* subfolders without one (a start that ended in bad
 /// input writes none). Sorted by folder.
 std::vector<RunOutcome> collectOutcomes(const std::vector<std::string>& directories, int& missing);

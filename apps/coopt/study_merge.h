@@ -22,7 +22,7 @@ using StudyReport =
 /// A new study (sweep, pareto) is one more entry.
 const std::map<std::string, StudyReport>& knownStudies();
 
-/// Reads each folder's outcome.json (or those of its starts/*), groups them by
+/// Reads the outcomes of each folder (collectOutcomes: its starts/*, else its own), groups them by
 /// labels.study and runs each study's report into out. Bad input (a folder without any
 /// outcome.json, an unknown or missing study, mixed problems) is said on stderr and returns
 /// 2 before anything is written; otherwise the worst of the reports' statuses.
