@@ -39,9 +39,10 @@ void readDesign(const Json& j, const std::string& file, RunOutcome& o) {
   for (const auto& [name, value] : params.items()) {
     o.param_names.push_back(name);
     const Json b = bounds.contains(name) ? bounds.at(name) : Json();
-    if (!value.is_number() || !b.is_array() || b.size() != 2)
+    if (!(value.is_number() || value.is_null()) || !b.is_array() || b.size() != 2)
       throw std::invalid_argument(file + ": parameter '" + name + "' has no value or no bounds");
-    o.params(i) = value.get<double>();
+    // null: the solver stopped before its first iterate, so there is no design to report.
+    o.params(i) = value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>();
     o.param_lower(i) = boundOrInfinity(b[0], -kInf);
     o.param_upper(i) = boundOrInfinity(b[1], kInf);
     ++i;

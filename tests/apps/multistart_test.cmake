@@ -75,6 +75,18 @@ if(noptima LESS 1 OR NOT nstarts EQUAL 6 OR NOT seed5 STREQUAL start5_seed)
   message(FATAL_ERROR "unexpected multistart.json: ${noptima} optima, ${nstarts} starts, seed ${seed5}/${start5_seed}")
 endif()
 
+# No start verified (each stopped at 2 iterations): exit 1, and the earlier best is kept.
+file(READ ${WORK}/local/solution.json best_before)
+run(1 ${COOPT} solve ${problem} --multistart 2 --max-iter 2 --out ${WORK}/local)
+expect_in("${out}" "0 solved, 2 failed")
+expect_in("${err}" "no start was solved and verified")
+file(READ ${WORK}/local/solution.json best_after)
+if(NOT best_before STREQUAL best_after)
+  message(FATAL_ERROR "a multi-start without a verified start changed solution.json")
+endif()
+run(0 ${COOPT} solve ${study} --out ${WORK}/local)
+file(READ ${WORK}/local/multistart.json local)
+
 # The same starts as a job list, run by GNU parallel, then merged.
 run(0 ${COOPT} solve ${study} --emit-jobs ${WORK}/jobs.txt --out ${WORK}/remote)
 expect_in("${out}" "parallel -j 8 <")
