@@ -155,9 +155,9 @@ int reportMultistart(const std::vector<RunOutcome>& starts, int missing, const s
   } else {
     for (const char* file : {"solution.json", "trajectory.csv"})
       copyInto(fs::path(starts[best].dir) / file, fs::path(out) / file);
-    table << "best          " << starts[best].dir << " (objective "
-          << format("%.7g", starts[best].objective * starts[best].objective_display_scale) << " "
-          << starts[best].objective_unit << "), copied to " << out << "/solution.json, " << out << "/trajectory.csv\n";
+    const RunOutcome& b = starts[best];
+    table << "best          " << b.dir << " (objective " << format("%.7g", b.objective * b.objective_display_scale)
+          << (b.objective_unit.empty() ? "" : " " + b.objective_unit) << "), copied to " << out << "/solution.json, " << out << "/trajectory.csv\n";
   }
   if (runMultistartPlot(out) != 0) {
     std::cerr << "coopt: the multi-start is written, but its figure could not be made\n";
