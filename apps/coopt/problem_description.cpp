@@ -54,6 +54,11 @@ void describeProblem(std::ostream& out, const TrajectoryProblem& p) {
   variables(out, "states", states, p.state_units, p.state_bounds);
   variables(out, "inputs", p.plant->inputNames(), p.input_units, p.input_bounds);
   variables(out, "design parameters", p.plant->paramNames(), p.param_units, p.param_bounds);
+  const Eigen::VectorXd constants = p.plant->constantValues();
+  const std::vector<std::string> constant_names = p.plant->constantNames(), constant_units = p.plant->constantUnits();
+  out << "model constants (the solve reports dJ*/dc for each):" << (constants.size() == 0 ? " none" : "") << "\n";
+  for (Eigen::Index i = 0; i < constants.size(); ++i)
+    out << "  " << constant_names[i] << " = " << number(constants(i)) << " " << constant_units[i] << "\n";
   rows(out, "initial conditions", p.initial, states);
   rows(out, "final conditions", p.final, states);
   out << "cost: " << (p.cost_description.empty() ? "(not described)" : p.cost_description) << "\n";

@@ -48,6 +48,18 @@ if(NOT status STREQUAL "Solve_Succeeded" OR NOT nknots EQUAL 81 OR NOT nstates E
    alpha_m LESS 0.02999 OR alpha_m GREATER 0.03001)
   message(FATAL_ERROR "unexpected solution.json: ${status} ${tf} ${nknots} ${nstates} ${ninputs} ${alpha_m}")
 endif()
+# The sensitivity report: three mass bounds, then Table A.1's six constants, each with a unit.
+expect_in("${out}" "sensitivity   dt_f*/d(bound or constant)")
+expect_in("${out}" "alpha_m    upper bound")
+string(JSON nsens LENGTH "${first}" sensitivities)
+string(JSON kind0 GET "${first}" sensitivities 0 kind)
+string(JSON dunit0 GET "${first}" sensitivities 0 derivative_unit)
+string(JSON d0 GET "${first}" sensitivities 0 derivative)
+string(JSON name8 GET "${first}" sensitivities 8 name)
+if(NOT nsens EQUAL 9 OR NOT kind0 STREQUAL "lower bound" OR NOT dunit0 STREQUAL "s/kg" OR d0 LESS 3.0 OR
+   d0 GREATER 3.6 OR NOT name8 STREQUAL "gravity")
+  message(FATAL_ERROR "unexpected sensitivities in solution.json: ${nsens} ${kind0} ${dunit0} ${d0} ${name8}")
+endif()
 file(STRINGS ${WORK}/good/trajectory.csv rows)
 list(LENGTH rows nrows)
 if(NOT nrows EQUAL 82)
