@@ -72,25 +72,6 @@ void manipulatorDynamics(const Functor& functor, const T* x, const T* u, const T
   }
 }
 
-/// ConstantsAsParameters (model_constants.h) for a manipulator-form functor: the composed
-/// dynamics with p' = [p | c], for the sensitivity report.
-template <typename Functor>
-struct ManipulatorConstantsAsParameters {
-  static constexpr int kStates = 2 * Functor::kDof, kInputs = Functor::kInputs;
-  static constexpr int kParams = Functor::kParams + Functor::kConstants;
-
-  Functor functor;
-
-  std::vector<std::string> stateNames() const { return functor.stateNames(); }
-  std::vector<std::string> inputNames() const { return functor.inputNames(); }
-  std::vector<std::string> paramNames() const { return parameterAndConstantNames(functor); }
-
-  template <typename T>
-  void operator()(const T* x, const T* u, const T* p, T* xdot) const {
-    manipulatorDynamics(functor.withConstants(p + Functor::kParams), x, u, p, xdot);
-  }
-};
-
 template <typename Functor>
 class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
  public:
@@ -153,8 +134,8 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
 
   std::shared_ptr<const Plant> withConstantsAsParameters() const override {
     if constexpr (HasModelConstants<Functor>::value)
-      return std::make_shared<AutoDiffPlant<ManipulatorConstantsAsParameters<Functor>, false>>(
-          ManipulatorConstantsAsParameters<Functor>{functor_});
+      return std::make_shared<AutoDiffPlant<ConstantsAsParameters<Functor>, false>>(
+          ConstantsAsParameters<Functor>{functor_});
     return nullptr;
   }
 

@@ -53,11 +53,29 @@ std::vector<std::string> parameterAndConstantNames(const Functor& functor) {
   return names;
 }
 
+/// Whether a functor is in manipulator form (declares kDof; coopt/manipulator_plant.h).
+template <typename F, typename = void>
+struct IsManipulatorFunctor : std::false_type {};
+template <typename F>
+struct IsManipulatorFunctor<F, std::void_t<decltype(F::kDof)>> : std::true_type {};
+
+// Defined in manipulator_plant.h; declared here so a manipulator-form functor's constants
+// can be promoted without this header knowing the adapter.
+template <typename Functor, typename T>
+void manipulatorDynamics(const Functor& functor, const T* x, const T* u, const T* p, T* xdot);
+
+template <typename Functor>
+constexpr int stateCountOf() {
+  if constexpr (IsManipulatorFunctor<Functor>::value) return 2 * Functor::kDof;
+  else return Functor::kStates;
+}
+
 /// The functor with its constants appended to its design parameters, p' = [p | c]: the
-/// dynamics at p' = [p | c0] are the functor's own.
+/// dynamics at p' = [p | c0] are the functor's own (a manipulator-form functor's composed
+/// first-order form).
 template <typename Functor>
 struct ConstantsAsParameters {
-  static constexpr int kStates = Functor::kStates, kInputs = Functor::kInputs;
+  static constexpr int kStates = stateCountOf<Functor>(), kInputs = Functor::kInputs;
   static constexpr int kParams = Functor::kParams + Functor::kConstants;
 
   Functor functor;
@@ -68,7 +86,9 @@ struct ConstantsAsParameters {
 
   template <typename T>
   void operator()(const T* x, const T* u, const T* p, T* xdot) const {
-    functor.withConstants(p + Functor::kParams)(x, u, p, xdot);
+    const auto rebuilt = functor.withConstants(p + Functor::kParams);
+    if constexpr (IsManipulatorFunctor<Functor>::value) manipulatorDynamics(rebuilt, x, u, p, xdot);
+    else rebuilt(x, u, p, xdot);
   }
 };
 
