@@ -1,5 +1,6 @@
 #include "coopt/design_sensitivity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -92,15 +93,17 @@ std::vector<ParameterSensitivity> designSensitivities(const TrajectoryProblem& p
     // At a bound is where its multiplier outweighs the other's and the value is within
     // 1e-4 of the range (Ipopt stops ~mu / z_L inside a bound, and the augmented
     // formulation's copies each carry 1/(nodes) of the multiplier).
-    const double zl = sumAt(m.lower, columns), zu = sumAt(m.upper, columns), near = 1e-4 * (hi - lo);
+    // With an infinite bound the range is the value's own magnitude; that bound is never active.
+    const double range = std::isfinite(hi - lo) ? hi - lo : std::max(1.0, std::abs(v));
+    const double zl = sumAt(m.lower, columns), zu = sumAt(m.upper, columns), near = 1e-4 * range;
     ParameterSensitivity s{names[j], "interior", v, sumAt(grad, columns),
                            j < static_cast<int>(problem.param_units.size()) ? problem.param_units[j] : ""};
     if (lo == hi) {
       s.kind = "fixed";
-    } else if (v - lo <= near && zl >= zu) {
+    } else if (std::isfinite(lo) && v - lo <= near && zl >= zu) {
       s.kind = "lower bound";
       s.derivative = zl;
-    } else if (hi - v <= near && zu > zl) {
+    } else if (std::isfinite(hi) && hi - v <= near && zu > zl) {
       s.kind = "upper bound";
       s.derivative = -zu;
     }

@@ -64,3 +64,21 @@ TEST(MassRail, GuessDoesNotUseTheAnswer) {
 
 }  // namespace
 }  // namespace coopt
+
+namespace coopt {
+namespace {
+
+// t* = 2 sqrt(d m / F) with m at its lower bound, so the bound is worth d t*/d m = t* / (2 m):
+// the bound multiplier the sensitivity report gives, against the closed form.
+TEST(MassRail, LowerMassBoundIsWorthHalfTheTimePerMass) {
+  const TrajectoryProblem p = mass_rail::makeProblem();
+  const SolveOutcome o = solveProblem(p, p.defaults, IpoptOptions{});
+  ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
+  ASSERT_EQ(o.record.sensitivities.size(), 1u);
+  const ParameterSensitivity& s = o.record.sensitivities[0];
+  EXPECT_EQ(s.kind, "lower bound");
+  EXPECT_NEAR(s.derivative, kExact / (2 * mass_rail::kMassLo), 1e-3 * kExact / mass_rail::kMassLo);
+}
+
+}  // namespace
+}  // namespace coopt
