@@ -21,6 +21,13 @@ void validate(const IpoptOptions& o) {
   if (o.mumps_mem_percent < 1)
     throw std::invalid_argument("ipopt mumps_mem_percent must be >= 1, as Ipopt doubles it when MUMPS "
                                 "runs short (got " + std::to_string(o.mumps_mem_percent) + ")");
+  // Ipopt aborts the whole process (no status to catch) when it cannot load HSL's MC19,
+  // which this scaling needs and Debian's Ipopt lacks; refuse it here instead.
+  for (const auto& [name, value] : o.raw)
+    if (name == "nlp_scaling_method" && value == "equilibration-based")
+      throw std::invalid_argument("ipopt option nlp_scaling_method=equilibration-based needs HSL's MC19 "
+                                  "(libhsl), which this Ipopt does not have; use --scaling auto or "
+                                  "gradient-based");
   if (o.print_level < 0 || o.print_level > 12)
     throw std::invalid_argument("ipopt print_level must be in 0..12 (got " +
                                 std::to_string(o.print_level) + ")");
