@@ -13,10 +13,11 @@ extern char** environ;
 
 namespace coopt {
 namespace fs = std::filesystem;
+
 namespace {
 
 // $env if set, else the installed copy next to the program, else the source tree's.
-std::string findScript(const char* env_name, const char* file, const std::string& source) {
+std::string findScript(const char* env_name, const std::string& file, const std::string& source) {
   if (const char* env = std::getenv(env_name); env && *env) return env;
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
@@ -27,7 +28,7 @@ std::string findScript(const char* env_name, const char* file, const std::string
   return source;
 }
 
-int runScript(const std::string& script, std::vector<std::string> script_args) {
+int runScript(const std::string& script, const std::vector<std::string>& script_args) {
   const std::string python = COOPT_PYTHON;
   if (!fs::exists(script)) {
     std::cerr << "coopt: the plotting module " << script << " is missing\n";
@@ -61,6 +62,11 @@ int runPlot(const std::string& directory) { return runScript(plotScript(), {dire
 
 int runStudyPlot(const std::string& kind, const std::string& directory) {
   return runScript(studyPlotScript(), {kind, directory});
+}
+
+int runMultistartPlot(const std::string& directory) {
+  return runScript(findScript("COOPT_MULTISTART_PLOT_SCRIPT", "multistart_plot.py", COOPT_SOURCE_MULTISTART_PLOT_SCRIPT),
+                   {directory});
 }
 
 }  // namespace coopt
