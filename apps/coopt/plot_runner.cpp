@@ -28,13 +28,14 @@ std::string findScript(const char* env_name, const std::string& file, const std:
   return source;
 }
 
-int runScript(const std::string& script, const std::string& directory) {
+int runScript(const std::string& script, const std::vector<std::string>& script_args) {
   const std::string python = COOPT_PYTHON;
   if (!fs::exists(script)) {
     std::cerr << "coopt: the plotting module " << script << " is missing\n";
     return 1;
   }
-  std::vector<std::string> args = {python, script, directory};
+  std::vector<std::string> args = {python, script};
+  args.insert(args.end(), script_args.begin(), script_args.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -53,11 +54,19 @@ int runScript(const std::string& script, const std::string& directory) {
 
 std::string plotScript() { return findScript("COOPT_PLOT_SCRIPT", "coopt_plot.py", COOPT_SOURCE_PLOT_SCRIPT); }
 
-int runPlot(const std::string& directory) { return runScript(plotScript(), directory); }
+std::string studyPlotScript() {
+  return findScript("COOPT_STUDY_PLOT_SCRIPT", "coopt_study_plot.py", COOPT_SOURCE_STUDY_PLOT_SCRIPT);
+}
+
+int runPlot(const std::string& directory) { return runScript(plotScript(), {directory}); }
+
+int runStudyPlot(const std::string& kind, const std::string& directory) {
+  return runScript(studyPlotScript(), {kind, directory});
+}
 
 int runMultistartPlot(const std::string& directory) {
   return runScript(findScript("COOPT_MULTISTART_PLOT_SCRIPT", "multistart_plot.py", COOPT_SOURCE_MULTISTART_PLOT_SCRIPT),
-                   directory);
+                   {directory});
 }
 
 }  // namespace coopt
