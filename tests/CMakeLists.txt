@@ -24,8 +24,14 @@ gtest_discover_tests(coopt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 add_test(NAME cli.runs COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.cmake)
 
-# Design sweeps and Pareto fronts on the mass rail: tables, their physics, figures, bad input.
-add_test(NAME cli.studies COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
+# GNU parallel runs the emitted job lists of the study tests.
+find_program(COOPT_PARALLEL parallel)
+if(NOT COOPT_PARALLEL)
+  set(COOPT_PARALLEL parallel)  # the test then fails and says so; .ci/install-deps installs it
+endif()
+# Design sweeps and Pareto fronts on the mass rail: tables, their physics, figures, bad
+# input, and a sweep emitted as jobs, run by GNU parallel and merged.
+add_test(NAME cli.studies COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt> -DPARALLEL=${COOPT_PARALLEL}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/studies -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/study_test.cmake)
 
 # Bad input and failures: exit status, message, and no good result lost.
@@ -57,10 +63,6 @@ add_test(NAME cli.plot COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt> -DC
 set_tests_properties(cli.plot PROPERTIES TIMEOUT 900)
 
 # Multi-start run here and through GNU parallel, merged and compared; its bad input.
-find_program(COOPT_PARALLEL parallel)
-if(NOT COOPT_PARALLEL)
-  set(COOPT_PARALLEL parallel)  # the test then fails and says so; .ci/install-deps installs it
-endif()
 add_test(NAME cli.multistart COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt> -DPARALLEL=${COOPT_PARALLEL}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/multistart -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/multistart_test.cmake)
 set_tests_properties(cli.multistart PROPERTIES TIMEOUT 900)

@@ -107,4 +107,15 @@ void writeJobList(const std::vector<Job>& jobs, const std::string& path) {
   if (!out) throw std::runtime_error("cannot write the job list " + path);
 }
 
+void printHowToRunJobs(std::ostream& out, const std::string& file, size_t jobs, const std::string& dir) {
+  const std::string list = shellQuote(fs::absolute(file).string());
+  out << "wrote         " << file << ": " << jobs << " jobs, one shell command a line. Run them with GNU parallel,\n"
+      << "                parallel -j 8 < " << list << "\n"
+      << "              or as a Slurm job array,\n"
+      << "                sbatch --array=1-" << jobs << " --wrap 'sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << list
+      << " | bash'\n"
+      << "              then gather them:\n"
+      << "                " << shellQuote(currentProgram()) << " merge " << shellQuote(dir) << " --out " << shellQuote(dir) << "\n";
+}
+
 }  // namespace coopt

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -36,5 +37,9 @@ std::string shellQuote(const std::string& word);
 /// `sed -n "${SLURM_ARRAY_TASK_ID}p" FILE | bash`. Job dirs should be absolute. Throws
 /// std::runtime_error naming the file if it cannot be written.
 void writeJobList(const std::vector<Job>& jobs, const std::string& path);
+
+/// How to run the job list in `file` (GNU parallel, a Slurm array) and gather its `jobs`
+/// folders under `dir` with coopt merge.
+void printHowToRunJobs(std::ostream& out, const std::string& file, size_t jobs, const std::string& dir);
 
 }  // namespace coopt

@@ -9,7 +9,7 @@
 //                    [--multistart N [--seed S] [--jobs J] [--emit-jobs FILE]]
 //   coopt merge DIRS... --out DIR
 //   coopt plot DIR
-//   coopt sweep NAME --param P --from A --to B --steps K [--mode fix|upper|lower] [--out DIR]
+//   coopt sweep NAME --param P --from A --to B --steps K [--mode fix|upper|lower] [--out DIR] [--emit-jobs FILE]
 //                    [the solve options]
 //   coopt pareto NAME --objectives F1,F2 --points K [--to EPS_END] [--out DIR] [the solve options]
 // Exit status: 0 solved and verified (or plotted; for a study, every point), 1 the solver
@@ -240,6 +240,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"fix", "upper", "lower"}))
       ->capture_default_str();
   sweep_cmd->add_option("--out", sweep_args.out, "output directory")->capture_default_str();
+  std::string sweep_emit;
+  sweep_cmd->add_option("--emit-jobs", sweep_emit,
+                        "write one independent coopt solve per point to FILE (GNU parallel, Slurm) instead of running "
+                        "them; gather them with coopt merge");
   CLI::App* pareto_cmd = app.add_subcommand(
       "pareto", "a Pareto front by the epsilon-constraint method: DIR/pareto.csv, DIR/pareto.png");
   coopt::SolveArgs pareto_args;
@@ -287,7 +291,7 @@ int main(int argc, char** argv) {
     if (describe_cmd->parsed()) return describe(registry, describe_name);
     if (sweep_cmd->parsed()) {
       sweep.mode = coopt::parseSweepMode(sweep_mode);
-      return coopt::runSweep(registry, a, sweep);
+      return coopt::runSweep(registry, a, sweep, sweep_emit);
     }
     if (pareto_cmd->parsed()) return coopt::runPareto(registry, a, pareto);
     run.random_guess = random_opt->count() > 0;

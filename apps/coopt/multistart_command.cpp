@@ -15,16 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void printHowToRun(std::ostream& out, const std::string& file, size_t jobs, const std::string& dir) {
-  const std::string list = shellQuote(fs::absolute(file).string());
-  out << "wrote         " << file << ": " << jobs << " jobs, one shell command a line. Run them with GNU parallel,\n"
-      << "                parallel -j 8 < " << list << "\n"
-      << "              or as a Slurm job array,\n"
-      << "                sbatch --array=1-" << jobs << " --wrap 'sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << list
-      << " | bash'\n"
-      << "              then gather them:\n"
-      << "                " << shellQuote(currentProgram()) << " merge " << shellQuote(dir) << " --out " << shellQuote(dir) << "\n";
-}
 
 }  // namespace
 
@@ -46,7 +36,7 @@ int runMultistart(const ProblemRegistry& registry, SolveArgs args, const Multist
       std::cerr << "coopt: " << e.what() << "\n";
       return 2;
     }
-    printHowToRun(out, m.emit_jobs, jobs.size(), dir);
+    printHowToRunJobs(out, m.emit_jobs, jobs.size(), dir);
     return 0;
   }
   out << "multi-start   " << args.problem << ": " << m.starts << " starts from random guesses (seed " << m.seed

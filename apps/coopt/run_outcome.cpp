@@ -82,6 +82,17 @@ RunOutcome readOutcomeFile(const std::string& directory) {
   o.param_unit = field<std::string>(j, "param_unit", file);
   o.param_display_scale = field<double>(j, "param_display_scale", file);
   readDesign(j, file, o);
+  o.objective_name = j.value("objective_name", std::string());
+  if (j.contains("sensitivities")) {
+    try {
+      for (const Json& s : j.at("sensitivities"))
+        o.sensitivities.push_back({s.at("name").get<std::string>(), s.at("kind").get<std::string>(),
+                                   s.at("value").get<double>(), s.at("derivative").get<double>(),
+                                   s.at("unit").get<std::string>()});
+    } catch (const Json::exception& e) {
+      throw std::invalid_argument(file + ": malformed sensitivities (" + e.what() + ")");
+    }
+  }
   const Json labels = field<Json>(j, "labels", file);
   if (!labels.is_object()) throw std::invalid_argument(file + ": labels is not an object");
   for (const auto& [key, value] : labels.items()) {
@@ -97,10 +108,13 @@ std::vector<RunOutcome> collectOutcomes(const std::vector<std::string>& director
   for (const std::string& dir : directories) {
     // A study's folder first: its own outcome.json, if any, is a single solve's, made there earlier.
     std::error_code ec;
-    const fs::path starts = fs::path(dir) / "starts";
+    // A multi-start keeps its jobs in starts/, a sweep or Pareto front in points/.
+    fs::path starts = fs::path(dir) / "starts";
+    if (!fs::is_directory(starts, ec)) starts = fs::path(dir) / "points";
     if (!fs::is_directory(starts, ec)) {
       if (!fs::exists(fs::path(dir) / "outcome.json", ec))
-        throw std::invalid_argument(dir + ": no outcome.json, and no starts/ folder of them (not a folder written by coopt solve)");
+        throw std::invalid_argument(dir + ": no outcome.json, and no starts/ or points/ folder of them (not a folder "
+                                    "written by coopt solve)");
       outcomes.push_back(readOutcomeFile(dir));
       continue;
     }

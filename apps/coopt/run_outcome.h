@@ -23,6 +23,8 @@ struct RunOutcome {
   std::vector<std::string> param_names;
   Eigen::VectorXd params, param_lower, param_upper;  ///< SI; an unbounded side is +-infinity
   Labels labels;
+  std::string objective_name;                      ///< empty in files that predate it
+  std::vector<ParameterSensitivity> sensitivities;  ///< empty unless the solve succeeded
 
   /// The solver converged (exit 0 solved and verified, or 3 solved but not verified).
   bool converged() const { return exit_code == 0 || exit_code == 3; }
@@ -32,7 +34,7 @@ struct RunOutcome {
 /// missing or malformed.
 RunOutcome readOutcomeFile(const std::string& directory);
 
-/// The outcomes of each folder: those of its starts/* subfolders if it has them (a study's
+/// The outcomes of each folder: those of its starts/* (or points/*) subfolders if it has them (a study's
 /// output folder), else its own outcome.json (a job's). Throws std::invalid_argument for a folder with
 /// neither. missing counts the starts/* subfolders without one (a start that ended in bad
 /// input writes none). Sorted by folder.

@@ -12,8 +12,10 @@
 
 namespace coopt {
 
-/// DIR/sweep.csv, DIR/sweep.png and DIR/points/NNN/.
-int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec);
+/// DIR/sweep.csv, DIR/sweep.png and DIR/points/NNN/; with emit_jobs, only the job list of
+/// independent points (sweep_jobs.h) in that file.
+int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec,
+             const std::string& emit_jobs = "");
 
 struct ParetoSpec {
   std::string objectives;  ///< "F1,F2"

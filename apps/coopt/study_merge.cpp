@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "multistart_report.h"
+#include "sweep_jobs.h"
 
 namespace coopt {
 
@@ -12,7 +13,8 @@ const std::map<std::string, StudyReport>& knownStudies() {
   static const std::map<std::string, StudyReport> studies = {
       {"multistart", [](const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table) {
          return reportMultistart(jobs, missing, out, table);
-       }}};
+       }},
+      {"sweep", reportSweep}};
   return studies;
 }
 

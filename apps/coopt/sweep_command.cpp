@@ -1,9 +1,11 @@
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
 #include "continuation.h"
+#include "sweep_jobs.h"
 #include "exit_code.h"
 #include "plot_runner.h"
 #include "study_commands.h"
@@ -20,7 +22,7 @@ std::string display(double si, const TrajectoryProblem& problem) {
 
 }  // namespace
 
-int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec) {
+int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec, const std::string& emit_jobs) {
   std::vector<StudyPoint> points;
   TrajectoryProblem problem;
   try {
@@ -30,6 +32,18 @@ int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const Swee
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
+  }
+  if (!emit_jobs.empty()) {
+    SolveArgs anywhere = study;  // jobs may run in another folder: absolute output folders
+    anywhere.out = std::filesystem::absolute(study.out).lexically_normal().string();
+    try {
+      writeJobList(sweepJobs(anywhere, spec, points), emit_jobs);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "coopt: " << e.what() << "\n";
+      return kBadInput;
+    }
+    printHowToRunJobs(std::cout, emit_jobs, points.size(), anywhere.out);
+    return kSolved;
   }
   std::cout << "sweep " << problem.name << ": " << spec.param << " (" << toString(spec.mode) << ") from "
             << display(spec.from, problem) << " to " << display(spec.to, problem) << " in " << points.size()

@@ -69,6 +69,40 @@ foreach(case "0;0.5;1.41421;1.4185;1.41421;1.4213" "1;1;2.00000;2.0060;1.00000;1
 endforeach()
 expect_file(${WORK}/lower/sweep.png)
 
+# The same sweep as independent jobs, run by GNU parallel and gathered by coopt merge: the
+# same points and optima (each started from the guess, not its neighbour: the mass rail has
+# one optimum, so they agree to the solver's tolerance).
+run(0 ${COOPT} sweep mass_rail --param mass --from 0.5 --to 2.0 --steps 4 --mode lower
+    --emit-jobs ${WORK}/sweep_jobs.txt --out ${WORK}/emitted)
+expect_in("${out}" "4 jobs")
+if(EXISTS ${WORK}/emitted)
+  message(FATAL_ERROR "sweep --emit-jobs ran its points")
+endif()
+execute_process(COMMAND ${PARALLEL} -j 2 INPUT_FILE ${WORK}/sweep_jobs.txt RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "GNU parallel ran the sweep's jobs with exit ${code}")
+endif()
+run(0 ${COOPT} merge ${WORK}/emitted --out ${WORK}/emitted)
+expect_in("${out}" "4 of 4 points gathered")
+read_csv(${WORK}/emitted/sweep.csv emitted)
+foreach(i RANGE 3)
+  math(EXPR same "${emitted_index_${i}} - ${i}")
+  if(NOT same EQUAL 0 OR NOT emitted_verified_${i} EQUAL 1 OR NOT emitted_value_${i} EQUAL lower_value_${i})
+    message(FATAL_ERROR "merged sweep row ${i}: index ${emitted_index_${i}}, value ${emitted_value_${i}}")
+  endif()
+  foreach(column objective sensitivity)
+    set(a ${emitted_${column}_${i}})
+    set(b ${lower_${column}_${i}})
+    # cmake has no floating-point math: compare the first 6 significant digits as text.
+    string(SUBSTRING "${a}" 0 7 a6)
+    string(SUBSTRING "${b}" 0 7 b6)
+    if(NOT a6 STREQUAL b6)
+      message(FATAL_ERROR "merged sweep row ${i}: ${column} ${a}, the local sweep's ${b}")
+    endif()
+  endforeach()
+endforeach()
+expect_file(${WORK}/emitted/sweep.png)
+
 # Loosening the upper bound can never make it slower: the lightest cart stays best.
 run(0 ${COOPT} sweep mass_rail --param mass --from 0.6 --to 2.0 --steps 3 --mode upper --out ${WORK}/upper)
 read_csv(${WORK}/upper/sweep.csv upper)
