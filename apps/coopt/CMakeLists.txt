@@ -14,7 +14,7 @@ if(NOT COOPT_PYTHON)
   set(COOPT_PYTHON /usr/bin/python3)
 endif()
 add_executable(coopt main.cpp plot_runner.cpp multistart_command.cpp multistart_report.cpp study_merge.cpp
-               sweep_command.cpp sweep_jobs.cpp pareto_command.cpp)
+               sweep_command.cpp study_jobs.cpp pareto_command.cpp)
 target_compile_definitions(coopt PRIVATE COOPT_PYTHON="${COOPT_PYTHON}"
                            COOPT_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/apps/plot/coopt_plot.py"
                            COOPT_SOURCE_MULTISTART_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/apps/plot/multistart_plot.py"

@@ -11,7 +11,7 @@
 //   coopt plot DIR
 //   coopt sweep NAME --param P --from A --to B --steps K [--mode fix|upper|lower] [--out DIR] [--emit-jobs FILE]
 //                    [the solve options]
-//   coopt pareto NAME --objectives F1,F2 --points K [--to EPS_END] [--out DIR] [the solve options]
+//   coopt pareto NAME --objectives F1,F2 --points K [--to EPS_END] [--out DIR] [--emit-jobs FILE] [the solve options]
 // Exit status: 0 solved and verified (or plotted; for a study, every point), 1 the solver
 // failed (a study: at some point), 2 bad input, 3 solved but the re-simulation disagrees
 // with the collocation, 4 solved and written but the figures could not be made.
@@ -259,6 +259,9 @@ int main(int argc, char** argv) {
   CLI::Option* to_option = pareto_cmd->add_option(
       "--to", pareto_to, "the last epsilon on F2 (SI; default: a parameter's lower bound, or 10 % of the peak)");
   pareto_cmd->add_option("--out", pareto_args.out, "output directory")->capture_default_str();
+  pareto_cmd->add_option("--emit-jobs", pareto.emit_jobs,
+                         "solve the unconstrained optimum here, then write one coopt solve per other point to FILE "
+                         "(GNU parallel, Slurm), each from it; gather them with coopt merge");
   for (CLI::App* command : {list, describe_cmd})
     command->add_option("--plugin", plugins, "a shared library of problems built with COOPT_PLUGIN (repeatable)")
         ->allow_extra_args(false);

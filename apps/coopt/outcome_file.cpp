@@ -38,6 +38,18 @@ Json sensitivities(const SolutionRecord& r) {
   return all;
 }
 
+// max over the nodes of |u| for each input: what a Pareto front's peak:<input> measures.
+Json inputPeaks(const SolutionRecord& r) {
+  Json peaks = Json::object();
+  for (size_t i = 0; i < r.input_names.size(); ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    peaks[r.input_names[i]] = r.trajectory.numKnots() > 0 && c < r.trajectory.u.cols()
+                                  ? Json(r.trajectory.u.col(c).cwiseAbs().maxCoeff())
+                                  : Json(nullptr);
+  }
+  return peaks;
+}
+
 Json outcomeJson(const SolutionRecord& r, int exit_code, const Labels& labels) {
   Json j;
   j["problem"] = r.problem;
@@ -57,6 +69,7 @@ Json outcomeJson(const SolutionRecord& r, int exit_code, const Labels& labels) {
   j["param_display_scale"] = r.param_display_scale;
   j["headline_error"] = r.headline_error;
   j["sensitivities"] = sensitivities(r);
+  j["input_peaks"] = inputPeaks(r);
   j["labels"] = Json(labels);
   return j;
 }

@@ -1,8 +1,10 @@
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
 #include "continuation.h"
+#include "study_jobs.h"
 #include "exit_code.h"
 #include "plot_runner.h"
 #include "study_commands.h"
@@ -31,7 +33,9 @@ std::string number(double v) {
 
 }  // namespace
 
-int runPareto(const ProblemRegistry& registry, const SolveArgs& study, const ParetoSpec& spec) {
+int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const ParetoSpec& spec) {
+  SolveArgs study = given;  // emitted jobs may run in another folder: absolute output folders
+  if (!spec.emit_jobs.empty()) study.out = std::filesystem::absolute(given.out).lexically_normal().string();
   TrajectoryProblem problem;
   ParetoMeasure measure;
   try {
@@ -83,6 +87,21 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& study, const Par
             << number(start) << unit << " down to " << number(end) << unit << " in " << points.size() << " points\n";
   std::cout << pointLine(anchor_row.result, measure.name + " free") << std::endl;
 
+  if (!spec.emit_jobs.empty()) {
+    // Point 0 is solved here (the epsilons need its F2); its files and outcome go where the
+    // jobs' will, and every job starts from its solution.
+    try {
+      const std::string dir0 = pointDirectory(study.out, 0);
+      writePointFiles(first, dir0);
+      writeOutcomeFile(first.record, kSolved, paretoLabels(measure, 0, PointResult::kNaN, spec.points), dir0);
+      writeJobList(paretoJobs(study, measure, points), spec.emit_jobs);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "coopt: " << e.what() << "\n";
+      return kBadInput;
+    }
+    printHowToRunJobs(std::cout, spec.emit_jobs, points.size() - 1, study.out);
+    return kSolved;
+  }
   std::vector<ParetoRow> rows{anchor_row};
   std::vector<PointResult> results;
   try {

@@ -93,6 +93,9 @@ RunOutcome readOutcomeFile(const std::string& directory) {
       throw std::invalid_argument(file + ": malformed sensitivities (" + e.what() + ")");
     }
   }
+  if (j.contains("input_peaks") && j.at("input_peaks").is_object())
+    for (const auto& [name, value] : j.at("input_peaks").items())
+      o.input_peaks[name] = value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
   const Json labels = field<Json>(j, "labels", file);
   if (!labels.is_object()) throw std::invalid_argument(file + ": labels is not an object");
   for (const auto& [key, value] : labels.items()) {

@@ -2,6 +2,7 @@
 // many runs (multi-start, and later sweeps and Pareto fronts) and for `coopt merge`.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct RunOutcome {
   Labels labels;
   std::string objective_name;                      ///< empty in files that predate it
   std::vector<ParameterSensitivity> sensitivities;  ///< empty unless the solve succeeded
+  std::map<std::string, double> input_peaks;        ///< max |u| of each input; NaN before a first iterate
 
   /// The solver converged (exit 0 solved and verified, or 3 solved but not verified).
   bool converged() const { return exit_code == 0 || exit_code == 3; }

@@ -13,7 +13,7 @@
 namespace coopt {
 
 /// DIR/sweep.csv, DIR/sweep.png and DIR/points/NNN/; with emit_jobs, only the job list of
-/// independent points (sweep_jobs.h) in that file.
+/// independent points (study_jobs.h) in that file.
 int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec,
              const std::string& emit_jobs = "");
 
@@ -21,6 +21,7 @@ struct ParetoSpec {
   std::string objectives;  ///< "F1,F2"
   int points = 0;
   std::optional<double> to;  ///< the last epsilon (SI); default defaultFrontEnd
+  std::string emit_jobs;     ///< non-empty: solve point 0 here, write the others as a job list there
 };
 
 /// DIR/pareto.csv, DIR/pareto.png and DIR/points/NNN/.

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "multistart_report.h"
-#include "sweep_jobs.h"
+#include "study_jobs.h"
 
 namespace coopt {
 
@@ -14,7 +14,8 @@ const std::map<std::string, StudyReport>& knownStudies() {
       {"multistart", [](const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table) {
          return reportMultistart(jobs, missing, out, table);
        }},
-      {"sweep", reportSweep}};
+      {"sweep", reportSweep},
+      {"pareto", reportPareto}};
   return studies;
 }
 

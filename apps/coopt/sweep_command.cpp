@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "continuation.h"
-#include "sweep_jobs.h"
+#include "study_jobs.h"
 #include "exit_code.h"
 #include "plot_runner.h"
 #include "study_commands.h"

@@ -103,6 +103,32 @@ foreach(i RANGE 3)
 endforeach()
 expect_file(${WORK}/emitted/sweep.png)
 
+# A Pareto front the same way: point 0 solved here, the others emitted, each from point 0.
+run(0 ${COOPT} pareto mass_rail --objectives t_f,peak:force --points 4 --out ${WORK}/front_local)
+read_csv(${WORK}/front_local/pareto.csv front_local)
+run(0 ${COOPT} pareto mass_rail --objectives t_f,peak:force --points 4 --emit-jobs ${WORK}/pareto_jobs.txt
+    --out ${WORK}/front_emitted)
+expect_in("${out}" "3 jobs")
+expect_file(${WORK}/front_emitted/points/000/outcome.json)
+execute_process(COMMAND ${PARALLEL} -j 2 INPUT_FILE ${WORK}/pareto_jobs.txt RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "GNU parallel ran the front's jobs with exit ${code}")
+endif()
+run(0 ${COOPT} merge ${WORK}/front_emitted --out ${WORK}/front_emitted)
+expect_in("${out}" "front         4 of 4 points gathered")
+read_csv(${WORK}/front_emitted/pareto.csv front_emitted)
+foreach(i RANGE 3)
+  foreach(column epsilon f1 f2 on_front)
+    string(SUBSTRING "${front_emitted_${column}_${i}}" 0 7 a6)
+    string(SUBSTRING "${front_local_${column}_${i}}" 0 7 b6)
+    if(NOT a6 STREQUAL b6)
+      message(FATAL_ERROR "merged front row ${i}: ${column} ${front_emitted_${column}_${i}}, the local front's "
+                          "${front_local_${column}_${i}}")
+    endif()
+  endforeach()
+endforeach()
+expect_file(${WORK}/front_emitted/pareto.png)
+
 # Loosening the upper bound can never make it slower: the lightest cart stays best.
 run(0 ${COOPT} sweep mass_rail --param mass --from 0.6 --to 2.0 --steps 3 --mode upper --out ${WORK}/upper)
 read_csv(${WORK}/upper/sweep.csv upper)

@@ -1,0 +1,216 @@
+#include "study_jobs.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "continuation.h"
+#include "exit_code.h"
+#include "plot_runner.h"
+#include "pareto_front.h"
+#include "study_table.h"
+
+namespace coopt {
+namespace {
+
+const std::string& label(const RunOutcome& o, const std::string& key) {
+  const auto it = o.labels.find(key);
+  if (it == o.labels.end()) throw std::invalid_argument(o.dir + "/outcome.json: a sweep job without labels." + key);
+  return it->second;
+}
+
+double number(const RunOutcome& o, const std::string& key) {
+  try {
+    return std::stod(label(o, key));
+  } catch (const std::logic_error&) {
+    throw std::invalid_argument(o.dir + "/outcome.json: labels." + key + " '" + label(o, key) + "' is not a number");
+  }
+}
+
+SweepSpec specOf(const RunOutcome& o) {
+  SweepSpec spec;
+  spec.param = label(o, "param");
+  spec.mode = parseSweepMode(label(o, "mode"));
+  spec.from = number(o, "from");
+  spec.to = number(o, "to");
+  spec.steps = static_cast<int>(number(o, "steps"));
+  return spec;
+}
+
+// A point's table row from its outcome; value is its label's (the swept value or epsilon).
+PointResult resultOf(const RunOutcome& o, const std::string& value_label) {
+  PointResult r;
+  r.index = static_cast<int>(number(o, "index"));
+  r.value = number(o, value_label);
+  r.status = o.status;
+  r.converged = o.converged();
+  r.verified = o.verified;
+  r.objective = o.objective;
+  r.final_time = o.final_time;
+  r.params.assign(o.params.data(), o.params.data() + o.params.size());
+  r.iterations = o.iterations;
+  r.wall_time = o.wall_time;
+  r.warm_from = -1;
+  return r;
+}
+
+// The job of one point: the study's solve with the point's settings, its labels, its folder.
+Job pointJob(const SolveArgs& study, const StudyPoint& point, const Labels& labels) {
+  const SolveArgs a = pointSolveArgs(study, point, study.out);
+  Job job{{"solve"}, a.out};
+  for (const std::string& arg : solveArguments(a)) job.args.push_back(arg);
+  for (const auto& [key, value] : labels) {
+    job.args.push_back("--label");
+    job.args.push_back(key + "=" + value);
+  }
+  job.args.push_back("--out");
+  job.args.push_back(a.out);
+  return job;
+}
+
+std::string exactNumber(double v) { return settingText("", v).substr(1); }
+
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// The table, the summary lines and the figure of a merged study; returns its status.
+int finishStudy(const std::string& kind, const std::vector<PointResult>& results, int expected,
+                const std::string& out) {
+  int status = studyExitCode(results);
+  if (static_cast<int>(results.size()) < expected && status == kSolved) status = kSolverFailed;
+  if (runStudyPlot(kind, out) != 0) {
+    std::cerr << "coopt: " << out << "/" << kind << ".csv is written, but its figure could not be made\n";
+    return status == kSolved ? kPlotFailed : status;
+  }
+  return status;
+}
+
+StudyColumns columnsOf(const RunOutcome& o) {
+  return {o.objective_name, o.objective_display_unit, o.objective_display_scale,
+          o.param_names,    o.param_unit,             o.param_display_scale};
+}
+
+}  // namespace
+
+std::vector<Job> sweepJobs(const SolveArgs& study, const SweepSpec& spec, const std::vector<StudyPoint>& points) {
+  std::vector<Job> jobs;
+  for (StudyPoint point : points) {
+    point.warm_from = -1;  // independent: a job cannot wait for its neighbour
+    jobs.push_back(pointJob(study, point,
+                            {{"study", "sweep"}, {"index", std::to_string(point.index)},
+                             {"value", exactNumber(point.value)}, {"param", spec.param},
+                             {"mode", toString(spec.mode)}, {"from", exactNumber(spec.from)},
+                             {"to", exactNumber(spec.to)}, {"steps", std::to_string(spec.steps)}}));
+  }
+  return jobs;
+}
+
+Labels paretoLabels(const ParetoMeasure& measure, int index, double epsilon, int points) {
+  return {{"study", "pareto"},
+          {"index", std::to_string(index)},
+          {"epsilon", exactNumber(epsilon)},
+          {"measure", measure.name},
+          {"measure_kind", measure.kind == ParetoMeasure::Kind::kParam ? "param" : "peak"},
+          {"measure_index", std::to_string(measure.index)},
+          {"measure_unit", measure.unit},
+          {"points", std::to_string(points)}};
+}
+
+std::vector<Job> paretoJobs(const SolveArgs& study, const ParetoMeasure& measure, const std::vector<StudyPoint>& points) {
+  std::vector<Job> jobs;
+  for (size_t i = 1; i < points.size(); ++i) {
+    StudyPoint point = points[i];
+    point.warm_from = 0;  // every job from the unconstrained optimum, solved before they are emitted
+    jobs.push_back(pointJob(study, point, paretoLabels(measure, point.index, point.value, static_cast<int>(points.size()))));
+  }
+  return jobs;
+}
+
+int reportSweep(const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table) {
+  std::vector<PointResult> results;
+  SweepSpec spec;
+  StudyColumns columns;
+  try {
+    spec = specOf(jobs.front());
+    for (const RunOutcome& o : jobs) {
+      results.push_back(resultOf(o, "value"));
+      if (results.back().converged) results.back().sensitivity = sweptSensitivity(spec, o.sensitivities);
+    }
+    columns = columnsOf(jobs.front());
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  std::sort(results.begin(), results.end(), [](const PointResult& a, const PointResult& b) { return a.index < b.index; });
+  table << "sweep         " << spec.param << " (" << toString(spec.mode) << "), " << results.size() << " of "
+        << spec.steps << " points gathered" << (missing ? ", " + std::to_string(missing) + " without an outcome" : "")
+        << "\n";
+  for (const PointResult& r : results) table << pointLine(r, spec.param + " = " + shortNumber(r.value)) << "\n";
+  try {
+    std::filesystem::create_directories(out);
+    writeSweepTable(out + "/sweep.csv", columns, spec, results);
+  } catch (const std::exception& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  table << "wrote         " << out << "/sweep.csv\n";
+  return finishStudy("sweep", results, spec.steps, out);
+}
+
+int reportPareto(const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table) {
+  std::vector<ParetoRow> rows;
+  ParetoMeasure measure;
+  int expected = 0;
+  try {
+    const RunOutcome& first = jobs.front();
+    measure.name = label(first, "measure");
+    measure.kind = label(first, "measure_kind") == "param" ? ParetoMeasure::Kind::kParam : ParetoMeasure::Kind::kPeakInput;
+    measure.index = static_cast<int>(number(first, "measure_index"));
+    measure.unit = label(first, "measure_unit");
+    expected = static_cast<int>(number(first, "points"));
+    for (const RunOutcome& o : jobs) {
+      ParetoRow row{resultOf(o, "epsilon")};
+      if (measure.kind == ParetoMeasure::Kind::kParam) {
+        if (measure.index >= o.params.size()) throw std::invalid_argument(o.dir + "/outcome.json: no parameter " + measure.name);
+        row.f2 = o.params(measure.index);
+      } else {
+        const auto peak = o.input_peaks.find(measure.name.substr(measure.name.find(':') + 1));
+        if (peak == o.input_peaks.end()) throw std::invalid_argument(o.dir + "/outcome.json: no input_peaks for " + measure.name);
+        row.f2 = peak->second;
+      }
+      if (row.result.index == 0) row.result.value = row.f2;  // the unconstrained optimum: its own F2
+      rows.push_back(row);
+    }
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  std::sort(rows.begin(), rows.end(), [](const ParetoRow& a, const ParetoRow& b) { return a.result.index < b.result.index; });
+  markDominated(rows);
+  int on_front = 0;
+  std::vector<PointResult> results;
+  for (const ParetoRow& r : rows) {
+    on_front += r.onFront();
+    results.push_back(r.result);
+    table << pointLine(r.result, measure.name + (r.result.index == 0 ? " free" : " <= " + shortNumber(r.result.value)))
+          << "\n";
+  }
+  table << "front         " << on_front << " of " << rows.size() << " points gathered"
+        << (missing ? ", " + std::to_string(missing) + " without an outcome" : "") << "\n";
+  try {
+    std::filesystem::create_directories(out);
+    writeParetoTable(out + "/pareto.csv", columnsOf(jobs.front()), measure, rows);
+  } catch (const std::exception& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
+  table << "wrote         " << out << "/pareto.csv\n";
+  return finishStudy("pareto", results, expected, out);
+}
+
+}  // namespace coopt
