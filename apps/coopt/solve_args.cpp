@@ -7,16 +7,11 @@
 #include "problem_settings.h"
 
 namespace coopt {
-namespace {
-
-// Round-trips a double exactly through text.
 std::string exactText(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
-
-}  // namespace
 
 void addSolveOptions(CLI::App& c, SolveArgs& a) {
   c.add_option("problem", a.problem, "problem name (see coopt list)")->required();

@@ -48,6 +48,9 @@ struct PreparedSolve {
 /// option, an --init file that does not fit).
 PreparedSolve prepareSolve(const ProblemRegistry& registry, const SolveArgs& args);
 
+/// A double as text that reads back to the same double ("%.17g").
+std::string exactText(double value);
+
 /// The arguments after `coopt solve` that reproduce `args` (problem name first; --out and
 /// --plot are left to the caller), e.g. for a job list.
 std::vector<std::string> solveArguments(const SolveArgs& args);

@@ -3,20 +3,11 @@
 #include <cstdio>
 
 namespace coopt {
-namespace {
 
-std::string exact(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-}  // namespace
-
-std::string settingText(const std::string& key, double value) { return key + "=" + exact(value); }
+std::string settingText(const std::string& key, double value) { return key + "=" + exactText(value); }
 
 std::string rangeSettingText(const std::string& key, double lo, double hi) {
-  return key + "=" + exact(lo) + ":" + exact(hi);
+  return key + "=" + exactText(lo) + ":" + exactText(hi);
 }
 
 std::string pointDirectory(const std::string& study_directory, int index) {

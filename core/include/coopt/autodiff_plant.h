@@ -28,6 +28,11 @@
 
 namespace coopt {
 
+template <typename Adapter, typename Functor>
+std::shared_ptr<const Plant> plantWithConstantValues(const Functor& functor, const Eigen::VectorXd& values);
+template <typename Functor>
+std::shared_ptr<const Plant> plantWithConstantsAsParameters(const Functor& functor);
+
 /// kHessian = false leaves the second derivatives out: dynamicsHessian() fills NaN, which a
 /// DesignCollocation reads as "cannot be evaluated" (it then keeps its patterns whole). For
 /// wide plants differentiated once, like the sensitivity report's, whose HessianJets would
@@ -78,21 +83,9 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
   }
 
   std::shared_ptr<const Plant> withConstantValues(const Eigen::VectorXd& values) const override {
-    if constexpr (HasModelConstants<Functor>::value) {
-      if (values.size() != Functor::kConstants)
-        throw std::invalid_argument("withConstantValues: " + std::to_string(values.size()) + " values for " +
-                                    std::to_string(Functor::kConstants) + " constants");
-      return std::make_shared<AutoDiffPlant>(functor_.withConstants(values.data()));
-    }
-    return nullptr;
+    return plantWithConstantValues<AutoDiffPlant>(functor_, values);
   }
-
-  std::shared_ptr<const Plant> withConstantsAsParameters() const override {
-    if constexpr (HasModelConstants<Functor>::value)
-      return std::make_shared<AutoDiffPlant<ConstantsAsParameters<Functor>, false>>(
-          ConstantsAsParameters<Functor>{functor_});
-    return nullptr;
-  }
+  std::shared_ptr<const Plant> withConstantsAsParameters() const override { return plantWithConstantsAsParameters(functor_); }
 
  private:
   void weightedHessian(const double* x, const double* u, const double* p, const double* weights,
@@ -115,5 +108,27 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
 
   using FunctorPlant<Functor, kStates>::functor_;
 };
+
+/// The adapter over the functor rebuilt with other constants (model_constants.h); null when
+/// it has none. Throws std::invalid_argument for a wrong count.
+template <typename Adapter, typename Functor>
+std::shared_ptr<const Plant> plantWithConstantValues(const Functor& functor, const Eigen::VectorXd& values) {
+  if constexpr (HasModelConstants<Functor>::value) {
+    if (values.size() != Functor::kConstants)
+      throw std::invalid_argument("withConstantValues: " + std::to_string(values.size()) + " values for " +
+                                  std::to_string(Functor::kConstants) + " constants");
+    return std::make_shared<Adapter>(functor.withConstants(values.data()));
+  }
+  return nullptr;
+}
+
+/// Forward mode over [x | u | p | c], without second derivatives: what the sensitivity
+/// report differentiates once. Null when the functor has no constants.
+template <typename Functor>
+std::shared_ptr<const Plant> plantWithConstantsAsParameters(const Functor& functor) {
+  if constexpr (HasModelConstants<Functor>::value)
+    return std::make_shared<AutoDiffPlant<ConstantsAsParameters<Functor>, false>>(ConstantsAsParameters<Functor>{functor});
+  return nullptr;
+}
 
 }  // namespace coopt

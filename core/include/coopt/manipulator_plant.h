@@ -123,21 +123,10 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
   // The report differentiates the composed first-order form once, so plain forward mode
   // over [x | u | p | c] is enough there.
   std::shared_ptr<const Plant> withConstantValues(const Eigen::VectorXd& values) const override {
-    if constexpr (HasModelConstants<Functor>::value) {
-      if (values.size() != Functor::kConstants)
-        throw std::invalid_argument("withConstantValues: " + std::to_string(values.size()) + " values for " +
-                                    std::to_string(Functor::kConstants) + " constants");
-      return std::make_shared<ManipulatorPlant>(functor_.withConstants(values.data()));
-    }
-    return nullptr;
+    return plantWithConstantValues<ManipulatorPlant>(functor_, values);
   }
-
-  std::shared_ptr<const Plant> withConstantsAsParameters() const override {
-    if constexpr (HasModelConstants<Functor>::value)
-      return std::make_shared<AutoDiffPlant<ConstantsAsParameters<Functor>, false>>(
-          ConstantsAsParameters<Functor>{functor_});
-    return nullptr;
-  }
+  // The report differentiates the composed first-order form once: plain forward mode.
+  std::shared_ptr<const Plant> withConstantsAsParameters() const override { return plantWithConstantsAsParameters(functor_); }
 
   void dynamicsHessian(const double* x, const double* u, const double* p, const double* weights,
                        Eigen::Ref<Eigen::MatrixXd> hessian) const override {
