@@ -1,5 +1,6 @@
 #include "solve_summary.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -18,12 +19,14 @@ void printSensitivities(std::ostream& out, const SolutionRecord& r) {
   if (r.sensitivities.empty()) return;
   const std::string objective = r.objective_display_unit.empty() ? r.objective_unit : r.objective_display_unit;
   out << "sensitivity   d" << r.objective_name << "*/d(bound or constant), first order (from the multipliers):\n";
+  int width = 10;  // the names' column, as wide as the longest
+  for (const ParameterSensitivity& s : r.sensitivities) width = std::max(width, static_cast<int>(s.name.size()));
   for (const ParameterSensitivity& s : r.sensitivities) {
     const bool design = s.kind != "model constant";
     const double scale = design ? r.param_display_scale : 1.0;
     const std::string unit = design && !r.param_unit.empty() ? r.param_unit : s.unit;
     char line[160];
-    std::snprintf(line, sizeof line, "  %-10s %-15s %10.5g %-6s %+11.4g %s/%s\n", s.name.c_str(), s.kind.c_str(),
+    std::snprintf(line, sizeof line, "  %-*s %-15s %10.5g %-6s %+11.4g %s/%s\n", width, s.name.c_str(), s.kind.c_str(),
                   s.value * scale, unit.c_str(), s.derivative * r.objective_display_scale / scale,
                   objective.empty() ? "1" : objective.c_str(), unit.empty() ? "1" : unit.c_str());
     out << line;
