@@ -2,6 +2,7 @@
 // re-solves: each bound or constant moved by +-delta, re-solved warm from the optimum, the
 // optima differenced. Issue 8 asks for agreement within 5 %.
 #include <cmath>
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -70,6 +71,8 @@ TEST_F(BatSensitivity, MassBoundsMatchReSolvesWithinFivePercent) {
     EXPECT_NEAR(r.derivative, fd, 0.05 * std::abs(fd)) << c.name << ": reported " << r.derivative * kGram * 1e3
                                                        << " ms/g, re-solves " << fd * kGram * 1e3 << " ms/g";
     EXPECT_GT(std::abs(fd), 1.0) << c.name << " (s/kg): the bound matters";
+    // The figures the README quotes, printed so that this test reproduces them.
+    std::cout << "  " << c.name << " " << c.kind << ": reported " << r.derivative << ", re-solves " << fd << " s/kg\n";
   }
 }
 
@@ -98,6 +101,7 @@ TEST_F(BatSensitivity, ModelConstantsMatchReSolvesWithinFivePercent) {
     // relative (gravity: a free body's rotation about its centre of mass ignores it).
     EXPECT_NEAR(r.derivative, fd, 0.05 * std::abs(fd) + 1e-5 * tf / c(j))
         << names[j] << ": reported " << r.derivative << ", re-solves " << fd << " s/" << r.unit;
+    std::cout << "  " << names[j] << ": reported " << r.derivative << ", re-solves " << fd << " s/" << r.unit << "\n";
   }
 }
 
