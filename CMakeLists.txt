@@ -24,12 +24,16 @@ include(CMakePackageConfigHelpers)
 add_library(coopt_warnings INTERFACE)
 target_compile_options(coopt_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# Who depends on whom: core <- ipopt <- study <- io <- apps; problems <- core.
 add_subdirectory(core)
 add_subdirectory(solvers)
+add_subdirectory(core/study)
+add_subdirectory(core/io)
 add_subdirectory(problems)
 add_subdirectory(apps)
 
-# The installed package: `find_package(coopt)` gives coopt::core to out-of-tree plugins.
+# The installed package: `find_package(coopt 0.1.0 EXACT)` gives coopt::core (for plugins),
+# coopt::ipopt, coopt::study and coopt::io (for programs that solve).
 set(COOPT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/coopt)
 install(EXPORT cooptTargets NAMESPACE coopt:: DESTINATION ${COOPT_CMAKE_DIR})
 configure_package_config_file(cmake/cooptConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cooptConfig.cmake

@@ -4,13 +4,10 @@ add_executable(coopt_benchmarks bat_benchmark.cpp)
 target_link_libraries(coopt_benchmarks
   PRIVATE coopt::problems coopt::core benchmark::benchmark_main coopt_warnings)
 
-# Accuracy versus step count (benchmarks/README.md): the study is a library so tests check it.
-add_library(coopt_convergence_study convergence_study.cpp)
-target_include_directories(coopt_convergence_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(coopt_convergence_study PUBLIC coopt::runner PRIVATE coopt_warnings)
+# Accuracy versus step count (benchmarks/README.md), on coopt::study's mesh ladder.
 add_executable(coopt_convergence convergence_benchmark.cpp)
-target_link_libraries(coopt_convergence PRIVATE coopt_convergence_study coopt::problems CLI11::CLI11 coopt_warnings)
+target_link_libraries(coopt_convergence PRIVATE coopt::study coopt::problems CLI11::CLI11 coopt_warnings)
 
 # Whole solves, repeated: iterations, medians, our share of the time, growth with K.
 add_executable(coopt_solve_benchmark solve_benchmark.cpp)
-target_link_libraries(coopt_solve_benchmark PRIVATE coopt::runner coopt::problems CLI11::CLI11 coopt_warnings)
+target_link_libraries(coopt_solve_benchmark PRIVATE coopt::ipopt coopt::problems CLI11::CLI11 coopt_warnings)

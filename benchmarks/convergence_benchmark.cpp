@@ -15,15 +15,15 @@
 
 #include <CLI/CLI.hpp>
 
-#include "convergence_study.h"
+#include "coopt/study/mesh_ladder.h"
 #include "coopt/ipopt_solver.h"
-#include "coopt/problem_registry.h"
+#include "builtin_problems.h"
 
 namespace {
 
 struct Column {
   std::string transcription;
-  std::vector<coopt::LadderRung> rungs;
+  std::vector<coopt::study::LadderRung> rungs;
 };
 
 struct Reference {
@@ -39,7 +39,7 @@ std::string num(double v) {
 
 // "4.00 (10-40)": the order and the meshes it was fitted on; "floor" if too few were
 // above the solver's floor.
-std::string order(const coopt::OrderFit& f) {
+std::string order(const coopt::study::OrderFit& f) {
   if (std::isnan(f.order)) return "floor";
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.2f (%d-%d)", f.order, f.from, f.to);
@@ -48,12 +48,13 @@ std::string order(const coopt::OrderFit& f) {
 
 // The closed form, or else the finest solve on the branch of the highest-order transcription.
 Reference findReference(const coopt::TrajectoryProblem& problem, const std::vector<Column>& columns) {
-  if (!std::isnan(problem.exact_objective)) return {problem.exact_objective, "exact", problem.exact_objective_source};
+  if (problem.reference.kind == coopt::ReferenceKind::kExact)
+    return {problem.reference.value, "exact", problem.reference.source};
   Reference ref{std::numeric_limits<double>::quiet_NaN(), "finest", "no solve succeeded"};
   int best_order = -1, best_intervals = -1;
   for (const Column& c : columns) {
     const int o = coopt::theoreticalOrder(coopt::parseTranscription(c.transcription));
-    for (const coopt::LadderRung& r : c.rungs)
+    for (const coopt::study::LadderRung& r : c.rungs)
       if (r.on_branch && (o > best_order || (o == best_order && r.intervals > best_intervals))) {
         best_order = o;
         best_intervals = r.intervals;
@@ -65,7 +66,7 @@ Reference findReference(const coopt::TrajectoryProblem& problem, const std::vect
 }
 
 struct Fits {
-  coopt::OrderFit objective, resim, residual;
+  coopt::study::OrderFit objective, resim, residual;
 };
 
 // Orders of the three errors of one column. Below the floors the solver, not the mesh,
@@ -78,21 +79,21 @@ Fits fitOrders(const Column& c, const Reference& ref, double tol) {
   std::vector<int> n;
   std::vector<double> ej, er, ei, fj;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const coopt::LadderRung& r : c.rungs) {
+  for (const coopt::study::LadderRung& r : c.rungs) {
     n.push_back(r.intervals);
     ej.push_back(r.on_branch ? std::abs(r.objective - ref.objective) : nan);
     er.push_back(r.on_branch ? r.resim_error : nan);
     ei.push_back(r.on_branch ? r.max_interval_error : nan);
     fj.push_back(0.1 * r.nodes * tol * std::max(1.0, std::abs(ref.objective)));
   }
-  return {coopt::observedOrder(n, ej, fj), coopt::observedOrder(n, er, std::vector<double>(n.size(), 1e-8)),
-          coopt::observedOrder(n, ei, std::vector<double>(n.size(), 1e-8))};
+  return {coopt::study::observedOrder(n, ej, fj), coopt::study::observedOrder(n, er, std::vector<double>(n.size(), 1e-8)),
+          coopt::study::observedOrder(n, ei, std::vector<double>(n.size(), 1e-8))};
 }
 
 std::string csvRows(const std::string& problem, const Column& c, const Reference& ref, double tol) {
   const int theory = coopt::theoreticalOrder(coopt::parseTranscription(c.transcription));
   std::string rows;
-  for (const coopt::LadderRung& r : c.rungs)
+  for (const coopt::study::LadderRung& r : c.rungs)
     rows += problem + "," + c.transcription + "," + std::to_string(theory) + "," + std::to_string(r.intervals) + "," +
             std::to_string(r.intervals + 1) + "," + std::to_string(r.nodes) + "," + r.status + "," +
             std::to_string(r.iterations) + "," + num(r.wall_time) + "," + num(r.objective) + "," +
@@ -157,7 +158,7 @@ int main(int argc, char** argv) {
       "reference_kind,objective_error,resim_error,max_defect,max_interval_error,sum_interval_error,tol,on_branch,"
       "warm_started\n";
   std::string orders = "problem,transcription,theory,objective_order,resim_order,residual_order,reference\n";
-  const auto field = [](const coopt::OrderFit& f) {
+  const auto field = [](const coopt::study::OrderFit& f) {
     return std::isnan(f.order) ? std::string("nan") : num(f.order);
   };
   std::printf("%-16s %-16s %6s %-18s %-18s %-18s reference\n", "problem", "transcription", "theory",
@@ -168,11 +169,11 @@ int main(int argc, char** argv) {
     // below it. Against the finest mesh the reference itself is only good to its own
     // discretisation error (~1e-6 for the bat), where 1e-10 buys nothing and costs a
     // four times longer run (measured: 5.3 against 1.2 minutes for the bat).
-    ipopt.tolerance = tol > 0 ? tol : (std::isnan(problem.exact_objective) ? 1e-8 : 1e-10);
+    ipopt.tolerance = tol > 0 ? tol : (problem.reference.kind != coopt::ReferenceKind::kExact ? 1e-8 : 1e-10);
     std::vector<Column> columns;
     for (const std::string& t : transcriptions) {
       std::fprintf(stderr, "%s / %s ...\n", name.c_str(), t.c_str());
-      columns.push_back({t, coopt::runLadder(problem, coopt::parseTranscription(t), intervals, ipopt)});
+      columns.push_back({t, coopt::study::runLadder(problem, coopt::parseTranscription(t), intervals, ipopt)});
     }
     const Reference ref = findReference(problem, columns);
     for (const Column& c : columns) {

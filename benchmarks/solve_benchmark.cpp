@@ -19,7 +19,7 @@
 
 #include "coopt/design_collocation.h"
 #include "coopt/ipopt_solver.h"
-#include "coopt/problem_registry.h"
+#include "builtin_problems.h"
 
 namespace {
 

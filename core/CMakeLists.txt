@@ -1,6 +1,8 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/coopt/version.h @ONLY)
 
-# Shared, so that the coopt program and the problem plugins it loads share one copy.
+# coopt::core: plants, problems, transcriptions, the NLP, verification, error estimates and
+# sensitivities; no files, no JSON, no printing (coopt::study and coopt::io, in study/ and
+# io/ here, build on it). Shared, so that the coopt program and the problem plugins it loads share one copy.
 add_library(coopt_core SHARED
   src/augmented_plant.cpp
   src/augmented_problem.cpp
@@ -19,8 +21,6 @@ add_library(coopt_core SHARED
   src/problem_registry.cpp
   src/random_guess.cpp
   src/residual_error.cpp
-  src/solution_files.cpp
-  src/solution_reader.cpp
   src/trajectory.cpp
   src/trajectory_problem.cpp
   src/typical_magnitude.cpp)
@@ -34,7 +34,7 @@ target_include_directories(coopt_core PUBLIC
 target_compile_features(coopt_core PUBLIC cxx_std_17)
 target_link_libraries(coopt_core
   PUBLIC Eigen3::Eigen Ceres::ceres
-  PRIVATE Boost::headers nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} coopt_warnings)
+  PRIVATE Boost::headers ${CMAKE_DL_LIBS} coopt_warnings)
 
 install(TARGETS coopt_core EXPORT cooptTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

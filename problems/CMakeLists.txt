@@ -29,6 +29,7 @@ configure_file(builtin_problems.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_probl
 
 add_library(coopt_problems ${CMAKE_CURRENT_BINARY_DIR}/builtin_problems.cpp)
 add_library(coopt::problems ALIAS coopt_problems)
+target_include_directories(coopt_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coopt_problems PUBLIC coopt::core)
 foreach(name IN LISTS problem_names)
   target_link_libraries(coopt_problems PUBLIC coopt::problem_${name})

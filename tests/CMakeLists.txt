@@ -3,15 +3,9 @@ include(GoogleTest)
 
 # tests/ mirrors the source tree: every *_test.cpp below here joins one test program.
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(NOT TARGET coopt_convergence_study)  # built with the benchmarks
-  list(FILTER test_sources EXCLUDE REGEX "/benchmarks/")
-endif()
 add_executable(coopt_tests ${test_sources})
 target_include_directories(coopt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-if(TARGET coopt_convergence_study)
-  target_link_libraries(coopt_tests PRIVATE coopt_convergence_study)
-endif()
-target_link_libraries(coopt_tests PRIVATE coopt::runner coopt::problems Boost::headers
+target_link_libraries(coopt_tests PRIVATE coopt::io coopt::study coopt::problems Boost::headers
                       nlohmann_json::nlohmann_json GTest::gtest_main coopt_warnings)
 # The example out-of-tree plugin, built here too so the every-problem suite covers it.
 add_library(coopt_example_pendulum MODULE ${PROJECT_SOURCE_DIR}/examples/pendulum_plugin/pendulum.cpp)

@@ -25,15 +25,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "builtin_problems.h"
+#include "coopt/io/outcome_file.h"
+#include "coopt/io/solution_files.h"
 #include "coopt/plugin.h"
-#include "coopt/problem_registry.h"
 #include "coopt/random_guess.h"
-#include "coopt/solution_reader.h"
+#include "coopt/study/solve.h"
 #include "exit_code.h"
 #include "multistart_command.h"
-#include "outcome_file.h"
 #include "plot_runner.h"
-#include "problem_settings.h"
 #include "problem_description.h"
 #include "solve_args.h"
 #include "solve_summary.h"
@@ -91,13 +91,13 @@ int describe(const coopt::ProblemRegistry& registry, const std::string& name) {
 }
 
 // After a failed solve: what is violated, and the last point as DIR/failed.json.
-void reportFailure(const coopt::SolutionRecord& r, const std::string& dir) {
+void reportFailure(const coopt::study::SolveReport& r, const std::string& dir) {
   if (!r.first_non_finite.empty()) std::cerr << "  first non-finite value: " << r.first_non_finite << "\n";
   if (!r.violations.empty()) std::cerr << "  largest violations at the solver's last point:\n";
   for (const coopt::Violation& v : r.violations) std::cerr << "    " << v.amount << "  " << v.what << "\n";
-  if (r.trajectory.numKnots() == 0) return;  // the solver stopped before its first iterate
+  if (!r.hasIterate()) return;  // the solver stopped before its first iterate
   try {
-    coopt::writeFailedSolution(r, dir);
+    coopt::io::writeFailedSolution(r, dir);
     std::cerr << "  the last point is in " << dir << "/failed.json\n";
   } catch (const std::runtime_error& e) {
     std::cerr << "coopt: " << e.what() << "\n";
@@ -111,8 +111,8 @@ struct RunOptions {
   std::vector<std::string> labels;  ///< KEY=VALUE
 };
 
-coopt::Labels parseLabels(const std::vector<std::string>& texts) {
-  coopt::Labels labels;
+coopt::io::Labels parseLabels(const std::vector<std::string>& texts) {
+  coopt::io::Labels labels;
   for (const std::string& text : texts) {
     const size_t eq = text.find('=');
     if (eq == 0 || eq == std::string::npos)
@@ -123,22 +123,22 @@ coopt::Labels parseLabels(const std::vector<std::string>& texts) {
 }
 
 // The solve's exit status once the solver has run: files written, failures reported.
-int finishSolve(const coopt::SolveOutcome& outcome, const coopt::SolveArgs& a) {
-  if (!coopt::isSuccess(outcome.solver.status)) {
-    std::cerr << "coopt: the solver failed (" << outcome.record.status << "); " << a.out
+int finishSolve(const coopt::study::SolveReport& report, const coopt::SolveArgs& a) {
+  if (!report.solver.converged()) {
+    std::cerr << "coopt: the solver failed (" << coopt::statusName(report.solver.status) << "); " << a.out
               << "/solution.json left unchanged\n";
-    reportFailure(outcome.record, a.out);
+    reportFailure(report, a.out);
     return kSolverFailed;
   }
-  if (!outcome.record.verified) {
+  if (!report.verified) {
     std::cerr << "coopt: the re-simulated trajectory deviates from the collocation by more than "
                  "the problem's tolerance; "
               << a.out << "/solution.json left unchanged\n";
-    reportFailure(outcome.record, a.out);
+    reportFailure(report, a.out);
     return kVerificationFailed;
   }
   try {
-    coopt::writeSolutionFiles(outcome.record, a.out);
+    coopt::io::writeSolutionFiles(report, a.out);
   } catch (const std::runtime_error& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -152,30 +152,29 @@ int finishSolve(const coopt::SolveOutcome& outcome, const coopt::SolveArgs& a) {
 }
 
 int solve(const coopt::ProblemRegistry& registry, const coopt::SolveArgs& a, const RunOptions& run) {
-  coopt::SolveOutcome outcome;
-  coopt::TrajectoryProblem problem;
-  coopt::Labels labels;
+  coopt::study::SolveReport report;
+  coopt::io::Labels labels;
   try {
     labels = parseLabels(run.labels);
-    coopt::PreparedSolve prepared = coopt::prepareSolve(registry, a);
-    problem = prepared.problem;
-    if (run.random_guess) prepared.warm_start = coopt::randomGuess(problem, prepared.collocation.knots, run.seed);
-    outcome = coopt::solveProblem(problem, prepared.collocation, prepared.ipopt, coopt::VerificationOptions{},
-                                  prepared.warm_start ? &*prepared.warm_start : nullptr);
+    coopt::study::SolveSetup setup = coopt::prepareSolve(registry, a);
+    if (run.random_guess)
+      setup.options.warm_start =
+          coopt::randomGuess(setup.problem, coopt::study::collocationOf(setup.problem, setup.options).knots, run.seed);
+    report = coopt::study::solve(setup);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  coopt::printSummary(std::cout, problem, outcome);
-  if (outcome.solver.status == coopt::SolverStatus::kInvalidOption) {
-    std::cerr << "coopt: " << outcome.solver.message << "\n";
+  coopt::printSummary(std::cout, report);
+  if (report.solver.status == coopt::SolverStatus::kInvalidOption) {
+    std::cerr << "coopt: " << report.solver.message << "\n";
     return kBadInput;
   }
-  const int code = finishSolve(outcome, a);
+  const int code = finishSolve(report, a);
   if (code == kBadInput) return code;  // the output directory cannot be made
   // The run log, whatever came of the solve (multi-start and merge read it).
   try {
-    coopt::writeOutcomeFile(outcome.record, code, labels, a.out);
+    coopt::io::writeOutcomeFile(coopt::study::summarize(report), code, labels, a.out);
   } catch (const std::runtime_error& e) {
     std::cerr << "coopt: " << e.what() << "\n";
   }
@@ -229,7 +228,7 @@ int main(int argc, char** argv) {
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep", "solve at each of K values of a design parameter, each from the last: DIR/sweep.csv, DIR/sweep.png");
   coopt::SolveArgs sweep_args;
-  coopt::SweepSpec sweep;
+  coopt::study::SweepSpec sweep;
   std::string sweep_mode = "fix";
   coopt::addSolveOptions(*sweep_cmd, sweep_args);
   sweep_cmd->add_option("--param", sweep.param, "the design parameter to vary")->required();
@@ -293,7 +292,7 @@ int main(int argc, char** argv) {
     if (list->parsed()) return listProblems(registry);
     if (describe_cmd->parsed()) return describe(registry, describe_name);
     if (sweep_cmd->parsed()) {
-      sweep.mode = coopt::parseSweepMode(sweep_mode);
+      sweep.mode = coopt::study::parseSweepMode(sweep_mode);
       return coopt::runSweep(registry, a, sweep, sweep_emit);
     }
     if (pareto_cmd->parsed()) return coopt::runPareto(registry, a, pareto);

@@ -1,7 +1,8 @@
 // multistart_command.h: `coopt solve NAME --multistart N [--seed S] [--jobs J]
-// [--emit-jobs FILE] [--out DIR]` plus every solve option: N starts from random guesses,
-// each a separate `coopt solve` process (multistart.h), run here on J workers or written
-// as a job list, then reported (multistart_report.h).
+// [--emit-jobs FILE] [--out DIR]` plus every solve option: N starts from random guesses
+// (coopt::study::multistart), each a separate `coopt solve --random-guess SEED` process in
+// DIR/starts/NNN (coopt::io::ProcessExecutor) run on J workers, or written as a job list
+// (coopt::io::JobListExecutor), then reported (multistart_report.h).
 #pragma once
 
 #include <cstdint>
@@ -18,7 +19,7 @@ struct MultistartArgs {
   std::uint64_t seed = 1;
   int jobs = 1;           ///< workers here; main defaults it to the hardware threads
   std::string emit_jobs;  ///< if set, write the job list here instead of running it
-  bool max_iter_given = false;  ///< the user's --max-iter, else kMultistartMaxIter per start
+  bool max_iter_given = false;  ///< the user's --max-iter, else study::kMultistartMaxIter per start
 };
 
 /// Returns the exit status: 2 bad input (nothing is run or written), else that of the

@@ -2,18 +2,20 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
+#include "coopt/io/atomic_file.h"
 #include "plot_runner.h"
 
 namespace coopt {
 namespace {
+
+using io::RunOutcome;
+using study::ClusterTolerance;
+using study::Optimum;
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
@@ -46,8 +48,8 @@ std::string designText(const Eigen::VectorXd& p, double scale) {
 
 void printTable(std::ostream& out, const std::vector<RunOutcome>& starts, const std::vector<Optimum>& optima,
                 const StatusCounts& c, int missing) {
-  const RunOutcome& first = starts.front();
-  out << "multi-start   " << first.problem << ": " << starts.size() + missing << " starts, " << c.solved
+  const study::ProblemIdentity& first = starts.front().run.problem;
+  out << "multi-start   " << first.name << ": " << starts.size() + missing << " starts, " << c.solved
       << " solved, " << c.failed << " failed, " << c.unverified << " unverified";
   if (missing) out << ", " << missing << " without an outcome (bad input; see their log.txt)";
   out << "\n  " << optima.size() << " distinct local " << (optima.size() == 1 ? "optimum" : "optima") << ":\n";
@@ -69,7 +71,7 @@ void printTable(std::ostream& out, const std::vector<RunOutcome>& starts, const 
 
 Json toJson(const std::vector<RunOutcome>& starts, const std::vector<Optimum>& optima, const StatusCounts& c,
             int missing, const ClusterTolerance& tol, int best) {
-  const RunOutcome& first = starts.front();
+  const study::ProblemIdentity& first = starts.front().run.problem;
   std::vector<int> optimum_of(starts.size(), -1);
   Json list = Json::array();
   for (size_t k = 0; k < optima.size(); ++k) {
@@ -88,15 +90,16 @@ Json toJson(const std::vector<RunOutcome>& starts, const std::vector<Optimum>& o
   Json runs = Json::array();
   for (size_t i = 0; i < starts.size(); ++i) {
     const RunOutcome& s = starts[i];
-    runs.push_back({{"dir", s.dir}, {"labels", Json(s.labels)}, {"status", s.status}, {"exit_code", s.exit_code},
-                    {"verified", s.verified}, {"objective", s.objective}, {"final_time", s.final_time},
-                    {"iterations", s.iterations}, {"wall_time", s.wall_time},
-                    {"params", std::vector<double>(s.params.data(), s.params.data() + s.params.size())},
+    const study::RunSummary& r = s.run;
+    runs.push_back({{"dir", s.dir}, {"labels", Json(s.labels)}, {"status", statusName(r.solver.status)},
+                    {"exit_code", s.exit_code}, {"verified", r.verified}, {"objective", r.solver.objective},
+                    {"final_time", r.final_time}, {"iterations", r.solver.iterations}, {"wall_time", r.solver.wall_time},
+                    {"params", std::vector<double>(r.params.data(), r.params.data() + r.params.size())},
                     {"optimum", optimum_of[i] >= 0 ? Json(optimum_of[i]) : Json()}});
   }
   Json j;
   j["study"] = "multistart";
-  j["problem"] = first.problem;
+  j["problem"] = first.name;
   j["objective_display_unit"] = first.objective_display_unit;
   j["objective_display_scale"] = first.objective_display_scale;
   j["param_names"] = first.param_names;
@@ -110,33 +113,14 @@ Json toJson(const std::vector<RunOutcome>& starts, const std::vector<Optimum>& o
   return j;
 }
 
-// Through a temporary file and a rename, like every result file here.
-void copyInto(const fs::path& from, const fs::path& to) {
-  const fs::path tmp = to.parent_path() / ("." + to.filename().string() + ".tmp" + std::to_string(::getpid()));
-  std::error_code ec;
-  fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
-  if (!ec) fs::rename(tmp, to, ec);
-  if (ec) throw std::runtime_error("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
-}
-
 }  // namespace
 
 int reportMultistart(const std::vector<RunOutcome>& starts, int missing, const std::string& out, std::ostream& table,
                      const ClusterTolerance& tolerance) {
   if (starts.empty()) throw std::runtime_error("no start wrote an outcome.json");
-  const std::vector<Optimum> optima = clusterOptima(starts, tolerance);
+  std::vector<study::RunSummary> runs;
+  for (const RunOutcome& s : starts) runs.push_back(s.run);
+  const std::vector<Optimum> optima = study::clusterOptima(runs, tolerance);
   const StatusCounts counts = countStatuses(starts);
   int best = -1;
   for (const Optimum& o : optima)
@@ -148,16 +132,18 @@ int reportMultistart(const std::vector<RunOutcome>& starts, int missing, const s
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw std::runtime_error("cannot create output directory " + out + ": " + ec.message());
-  writeText(fs::path(out) / "multistart.json", toJson(starts, optima, counts, missing, tolerance, best).dump(2) + "\n");
+  io::writeFileAtomically((fs::path(out) / "multistart.json").string(),
+                          toJson(starts, optima, counts, missing, tolerance, best).dump(2) + "\n");
   table << "wrote         " << out << "/multistart.json\n";
   if (best < 0) {
     std::cerr << "coopt: no start was solved and verified; " << out << "/solution.json left unchanged\n";
   } else {
     for (const char* file : {"solution.json", "trajectory.csv"})
-      copyInto(fs::path(starts[best].dir) / file, fs::path(out) / file);
+      io::copyFileAtomically((fs::path(starts[best].dir) / file).string(), (fs::path(out) / file).string());
     const RunOutcome& b = starts[best];
-    table << "best          " << b.dir << " (objective " << format("%.7g", b.objective * b.objective_display_scale)
-          << (b.objective_display_unit.empty() ? "" : " " + b.objective_display_unit) << "), copied to " << out << "/solution.json, " << out << "/trajectory.csv\n";
+    const study::ProblemIdentity& id = b.run.problem;
+    table << "best          " << b.dir << " (objective " << format("%.7g", b.run.solver.objective * id.objective_display_scale)
+          << (id.objective_display_unit.empty() ? "" : " " + id.objective_display_unit) << "), copied to " << out << "/solution.json, " << out << "/trajectory.csv\n";
   }
   if (runMultistartPlot(out) != 0) {
     std::cerr << "coopt: the multi-start is written, but its figure could not be made\n";

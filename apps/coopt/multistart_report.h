@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "optimum_clusters.h"
-#include "run_outcome.h"
+#include "coopt/io/outcome_file.h"
+#include "coopt/study/optimum_clusters.h"
 
 namespace coopt {
 
@@ -17,7 +17,7 @@ namespace coopt {
 /// input, e.g. dynamics not finite at their guess). Returns the exit status: 0 written,
 /// 1 no start was solved and verified (DIR/solution.json is then left as it was), 4 all
 /// written but the figure. Throws std::runtime_error if a file cannot be written.
-int reportMultistart(const std::vector<RunOutcome>& starts, int missing, const std::string& out, std::ostream& table,
-                     const ClusterTolerance& tolerance = {});
+int reportMultistart(const std::vector<io::RunOutcome>& starts, int missing, const std::string& out, std::ostream& table,
+                     const study::ClusterTolerance& tolerance = {});
 
 }  // namespace coopt

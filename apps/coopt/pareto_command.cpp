@@ -3,15 +3,25 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "continuation.h"
-#include "study_jobs.h"
+#include "coopt/io/job_list.h"
+#include "coopt/io/outcome_file.h"
+#include "coopt/io/study_table.h"
+#include "coopt/study/continuation.h"
+#include "coopt/study/pareto_front.h"
 #include "exit_code.h"
+#include "job_hint.h"
 #include "plot_runner.h"
+#include "point_files.h"
 #include "study_commands.h"
-#include "study_table.h"
+#include "study_jobs.h"
 
 namespace coopt {
 namespace {
+
+using study::ParetoMeasure;
+using study::ParetoRow;
+using study::PointResult;
+using study::StudyPoint;
 
 // "F1,F2" into the measure F2; F1 must be the problem's own objective.
 ParetoMeasure parseObjectives(const TrajectoryProblem& problem, const std::string& text) {
@@ -22,7 +32,7 @@ ParetoMeasure parseObjectives(const TrajectoryProblem& problem, const std::strin
   if (f1 != "objective" && f1 != problem.objective_name)
     throw std::invalid_argument("--objectives: the first objective must be " + problem.name + "'s own, '" +
                                 problem.objective_name + "' (or 'objective'), not '" + f1 + "'");
-  return parseMeasure(problem, text.substr(comma + 1));
+  return study::parseMeasure(problem, text.substr(comma + 1));
 }
 
 std::string number(double v) {
@@ -36,47 +46,48 @@ std::string number(double v) {
 int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const ParetoSpec& spec) {
   SolveArgs study = given;  // emitted jobs may run in another folder: absolute output folders
   if (!spec.emit_jobs.empty()) study.out = std::filesystem::absolute(given.out).lexically_normal().string();
-  TrajectoryProblem problem;
+  study::SolveSetup setup;
   ParetoMeasure measure;
   try {
-    problem = prepareSolve(registry, study).problem;
-    measure = parseObjectives(problem, spec.objectives);
+    setup = prepareSolve(registry, study);
+    measure = parseObjectives(setup.problem, spec.objectives);
     if (spec.points < 2) throw std::invalid_argument("--points " + std::to_string(spec.points) + ": at least 2");
-    if (spec.to) epsilonSetting(measure, problem, *spec.to);  // refuses an end no bound can reach
+    if (spec.to) study::epsilonEdit(measure, setup.problem, *spec.to);  // refuses an end no bound can reach
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
+  const TrajectoryProblem& problem = setup.problem;
   const std::string unit = measure.unit.empty() ? "" : " " + measure.unit;
   auto describe = [&](const StudyPoint& p) { return measure.name + " <= " + number(p.value) + unit; };
 
   // Point 0, the unconstrained optimum, says where the front starts.
   const StudyPoint anchor{0, PointResult::kNaN, {}, -1};
-  SolveOutcome first;
+  study::SolveReport first;
   try {
-    first = solvePoint(registry, study, anchor, nullptr);
+    first = study::solve(setup);
     if (first.solver.status == SolverStatus::kInvalidOption) throw std::invalid_argument(first.solver.message);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  ParetoRow anchor_row{pointResult(anchor, first, -1)};
-  if (!anchor_row.result.verified) {
-    std::cerr << "coopt: the unconstrained optimum (" << anchor_row.result.status << ", "
-              << (anchor_row.result.converged ? "not verified" : "not converged")
+  ParetoRow anchor_row{study::pointResult(anchor, first, -1)};
+  if (!anchor_row.result.verified()) {
+    std::cerr << "coopt: the unconstrained optimum (" << statusName(first.solver.status) << ", "
+              << (anchor_row.result.converged() ? "not verified" : "not converged")
               << ") gives no front; nothing written\n";
-    return anchor_row.result.converged ? kVerificationFailed : kSolverFailed;
+    return anchor_row.result.converged() ? kVerificationFailed : kSolverFailed;
   }
-  const double start = measureValue(measure, first.record.trajectory);
-  const double end = spec.to ? *spec.to : defaultFrontEnd(measure, problem, start);
+  const double start = study::measureValue(measure, first.trajectory);
+  const double end = spec.to ? *spec.to : study::defaultFrontEnd(measure, problem, start);
   std::vector<StudyPoint> points;
   try {
     if (!(end < start))
       throw std::invalid_argument((spec.to ? "--to " + number(end) : "the front's end, " + number(end) + unit + ",") +
                                   " is not below " + measure.name + " at the unconstrained optimum, " +
                                   number(start) + unit + ": there is no front to trace");
-    points = paretoPoints(problem, measure, start, end, spec.points);
-    checkPoints(registry, study, points);
+    points = study::paretoPoints(problem, measure, start, end, spec.points);
+    study::checkPoints(setup, points);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -93,8 +104,9 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
     try {
       const std::string dir0 = pointDirectory(study.out, 0);
       writePointFiles(first, dir0);
-      writeOutcomeFile(first.record, kSolved, paretoLabels(measure, 0, PointResult::kNaN, spec.points), dir0);
-      writeJobList(paretoJobs(study, measure, points), spec.emit_jobs);
+      io::writeOutcomeFile(study::summarize(first), kSolved, paretoLabels(measure, 0, PointResult::kNaN, spec.points),
+                           dir0);
+      io::writeJobList(io::currentProgram(), paretoJobs(study, measure, points), spec.emit_jobs);
     } catch (const std::runtime_error& e) {
       std::cerr << "coopt: " << e.what() << "\n";
       return kBadInput;
@@ -106,23 +118,21 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
   std::vector<PointResult> results;
   try {
     writePointFiles(first, pointDirectory(study.out, 0));
-    results = solveInSequence(
-        registry, study, std::vector<StudyPoint>(points.begin() + 1, points.end()), study.out,
-        &first.record.trajectory, 0,
-        [&](const StudyPoint&, const SolveOutcome& o, PointResult&) {
-          rows.push_back({});
-          if (o.record.trajectory.numKnots() > 0) rows.back().f2 = measureValue(measure, o.record.trajectory);
-        },
-        describe);
+    PointPrinter printer(study.out, describe, [&](const StudyPoint&, const study::SolveReport& report, PointResult&) {
+      rows.push_back({});
+      if (report.hasIterate()) rows.back().f2 = study::measureValue(measure, report.trajectory);
+    });
+    results = study::solveInSequence(setup, std::vector<StudyPoint>(points.begin() + 1, points.end()), &first.trajectory,
+                                     0, printer);
   } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
   for (size_t i = 0; i < results.size(); ++i) rows[i + 1].result = results[i];
-  markDominated(rows);
+  study::markDominated(rows);
   results.insert(results.begin(), anchor_row.result);
   try {
-    writeParetoTable(study.out + "/pareto.csv", studyColumns(problem), measure, rows);
+    io::writeParetoTable(study.out + "/pareto.csv", first.problem, measure, rows);
   } catch (const std::runtime_error& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -131,7 +141,7 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
   for (const ParetoRow& r : rows) on_front += r.onFront();
   std::cout << "front         " << on_front << " of " << rows.size() << " points (the rest failed or are dominated)\n";
   std::cout << "wrote         " << study.out << "/pareto.csv and " << study.out << "/points/\n";
-  const int status = studyExitCode(results);
+  const int status = study::studyExitCode(results);
   if (runStudyPlot("pareto", study.out) != 0) {
     std::cerr << "coopt: " << study.out << "/pareto.csv is written, but its figure could not be made\n";
     return status == kSolved ? kPlotFailed : status;

@@ -1,6 +1,6 @@
 #include "problem_description.h"
 
-#include "problem_settings.h"
+#include "coopt/io/settings.h"
 
 #include <cmath>
 #include <cstdio>
@@ -19,7 +19,7 @@ std::string number(double v) {
 
 void variables(std::ostream& out, const std::string& title, const std::vector<std::string>& names,
                const std::vector<std::string>& units, const Box& bounds) {
-  out << title << ":\n";
+  out << title << ":" << (names.empty() ? " none" : "") << "\n";
   for (size_t i = 0; i < names.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     out << "  " << names[i] << " [" << (units.empty() ? "?" : units[i]) << "]  in ["
@@ -62,6 +62,10 @@ void describeProblem(std::ostream& out, const TrajectoryProblem& p) {
   rows(out, "initial conditions", p.initial, states);
   rows(out, "final conditions", p.final, states);
   out << "cost: " << (p.cost_description.empty() ? "(not described)" : p.cost_description) << "\n";
+  if (p.reference.kind != ReferenceKind::kNone)
+    out << "reference optimum: " << number(p.reference.value) << " (SI, " << toString(p.reference.kind)
+        << (p.reference.kind == ReferenceKind::kPublished ? ", +-" + number(p.reference.uncertainty) : "") << "; "
+        << p.reference.source << ")\n";
   out << "duration: [" << number(p.min_duration) << ", " << number(p.max_duration)
       << "] s; free steps within [" << number(p.min_step) << ", " << number(p.max_step) << "] s\n";
   out << "defaults: " << p.defaults.knots << " knots, " << toString(p.defaults.transcription) << ", "
@@ -71,7 +75,7 @@ void describeProblem(std::ostream& out, const TrajectoryProblem& p) {
   out << "verification: " << states[p.headline_state] << " within " << number(p.headline_tolerance)
       << " " << p.headline_unit << " of the re-simulation\n";
   out << "settings (--set KEY=VALUE):";
-  for (const std::string& key : settingKeys(p)) out << " " << key;
+  for (const std::string& key : io::settingKeys(p)) out << " " << key;
   out << "\n";
 }
 

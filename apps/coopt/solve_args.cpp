@@ -1,18 +1,11 @@
 #include "solve_args.h"
 
-#include <cstdio>
 #include <stdexcept>
 
-#include "coopt/solution_reader.h"
-#include "problem_settings.h"
+#include "coopt/io/settings.h"
+#include "coopt/io/solution_reader.h"
 
 namespace coopt {
-std::string exactText(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 void addSolveOptions(CLI::App& c, SolveArgs& a) {
   c.add_option("problem", a.problem, "problem name (see coopt list)")->required();
   c.add_option("--plugin", a.plugins, "a shared library of problems built with COOPT_PLUGIN (repeatable)")
@@ -43,24 +36,24 @@ void addSolveOptions(CLI::App& c, SolveArgs& a) {
       ->allow_extra_args(false);  // one NAME=VALUE per --ipopt, so it never eats the problem name
 }
 
-PreparedSolve prepareSolve(const ProblemRegistry& registry, const SolveArgs& a) {
+study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs& a) {
   const ProblemEntry* entry = registry.find(a.problem);
   if (!entry) throw std::invalid_argument("unknown problem '" + a.problem + "' (coopt list shows the problems)");
-  PreparedSolve s;
-  s.problem = entry->make();
-  s.collocation = s.problem.defaults;
-  s.ipopt = a.ipopt;
-  std::vector<Setting> settings;
-  if (!a.config.empty()) settings = readConfigFile(a.config);
-  for (const std::string& text : a.set) settings.push_back(parseSetting(text));
-  applySettings(settings, s.problem, s.collocation, s.ipopt);
-  if (a.knots > 0) s.collocation.knots = a.knots;
-  if (!a.transcription.empty()) s.collocation.transcription = parseTranscription(a.transcription);
-  if (!a.formulation.empty()) s.collocation.formulation = parseFormulation(a.formulation);
-  if (!a.time_steps.empty()) s.collocation.time_steps = parseTimeSteps(a.time_steps);
-  if (!a.quadrature.empty()) s.collocation.quadrature = parseQuadrature(a.quadrature);
-  for (const std::string& r : a.raw) s.ipopt.raw.push_back(parseRawOption(r));
-  if (!a.init.empty()) s.warm_start = readSolutionTrajectory(a.init, s.problem);
+  study::SolveSetup s{entry->make(), {}};
+  s.options.ipopt = a.ipopt;
+  std::vector<io::Setting> settings;
+  if (!a.config.empty()) settings = io::readConfigFile(a.config);
+  for (const std::string& text : a.set) settings.push_back(io::parseSetting(text));
+  io::applySettings(settings, s);
+  CollocationOptions c = study::collocationOf(s.problem, s.options);
+  if (a.knots > 0) c.knots = a.knots;
+  if (!a.transcription.empty()) c.transcription = parseTranscription(a.transcription);
+  if (!a.formulation.empty()) c.formulation = parseFormulation(a.formulation);
+  if (!a.time_steps.empty()) c.time_steps = parseTimeSteps(a.time_steps);
+  if (!a.quadrature.empty()) c.quadrature = parseQuadrature(a.quadrature);
+  s.options.collocation = c;
+  for (const std::string& r : a.raw) s.options.ipopt.raw.push_back(parseRawOption(r));
+  if (!a.init.empty()) s.options.warm_start = io::readSolutionTrajectory(a.init, s.problem);
   return s;
 }
 
@@ -80,7 +73,7 @@ std::vector<std::string> solveArguments(const SolveArgs& a) {
   add("--config", a.config);
   for (const std::string& s : a.set) add("--set", s);
   add("--init", a.init);
-  add("--tol", exactText(a.ipopt.tolerance));
+  add("--tol", io::exactText(a.ipopt.tolerance));
   add("--max-iter", std::to_string(a.ipopt.max_iterations));
   add("--hessian", a.ipopt.hessian_approximation);
   add("--scaling", a.ipopt.scaling);

@@ -10,11 +10,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "coopt/collocation_options.h"
 #include "coopt/ipopt_options.h"
 #include "coopt/problem_registry.h"
-#include "coopt/trajectory.h"
-#include "coopt/trajectory_problem.h"
+#include "coopt/study/solve.h"
 
 namespace coopt {
 
@@ -35,21 +33,10 @@ struct SolveArgs {
 /// options on `command` (not --out or --plot, which each command words its own way).
 void addSolveOptions(CLI::App& command, SolveArgs& args);
 
-/// What a solve needs, from the arguments: the problem with its settings applied, the
-/// collocation and Ipopt options, and the warm start if --init was given.
-struct PreparedSolve {
-  TrajectoryProblem problem;
-  CollocationOptions collocation;
-  IpoptOptions ipopt;
-  std::optional<Trajectory> warm_start;
-};
-
-/// Throws std::invalid_argument naming what is wrong (unknown problem, a bad setting or
-/// option, an --init file that does not fit).
-PreparedSolve prepareSolve(const ProblemRegistry& registry, const SolveArgs& args);
-
-/// A double as text that reads back to the same double ("%.17g").
-std::string exactText(double value);
+/// The problem with its settings applied, and the options to solve it (collocation, Ipopt,
+/// the warm start if --init was given). Throws std::invalid_argument naming what is wrong
+/// (unknown problem, a bad setting or option, an --init file that does not fit).
+study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs& args);
 
 /// The arguments after `coopt solve` that reproduce `args` (problem name first; --out and
 /// --plot are left to the caller), e.g. for a job list.

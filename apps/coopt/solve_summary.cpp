@@ -1,6 +1,7 @@
 #include "solve_summary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -13,21 +14,51 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
+// The objective's display unit, else its SI unit (empty if it has none).
+std::string displayUnit(const study::ProblemIdentity& p) {
+  return p.objective_display_unit.empty() ? p.objective_unit : p.objective_display_unit;
+}
+
+double displayScale(const study::ProblemIdentity& p) {
+  return p.objective_display_unit.empty() ? 1.0 : p.objective_display_scale;
+}
+
+// "265.794 ms": an SI objective value in the display unit.
+std::string objectiveText(const study::ProblemIdentity& p, double si, const char* fmt = "%.9g") {
+  const std::string unit = displayUnit(p);
+  return format(fmt, si * displayScale(p)) + (unit.empty() ? "" : " " + unit);
+}
+
+// The objective against a closed form or a published figure: its error, and whether a
+// published figure's rounding covers it.
+void printReference(std::ostream& out, const study::SolveReport& r) {
+  const ReferenceObjective& ref = r.problem.reference;
+  if (ref.kind == ReferenceKind::kNone || !r.hasIterate()) return;
+  const double error = study::referenceError(r);
+  out << "reference     " << objectiveText(r.problem, ref.value, "%.12g") << " (" << toString(ref.kind);
+  if (ref.kind == ReferenceKind::kPublished) out << ", +-" << objectiveText(r.problem, ref.uncertainty, "%.3g");
+  out << "; " << ref.source << "): error " << objectiveText(r.problem, error, "%+.3g");
+  if (ref.kind == ReferenceKind::kPublished)
+    out << (std::abs(error) <= ref.uncertainty ? ", within its rounding" : ", OUTSIDE its rounding");
+  out << "\n";
+}
+
 // One line per figure, a design parameter's in the problem's display units (the bat: ms/g),
 // a model constant's per SI unit of the constant.
-void printSensitivities(std::ostream& out, const SolutionRecord& r) {
-  if (r.sensitivities.empty()) return;
-  const std::string objective = r.objective_display_unit.empty() ? r.objective_unit : r.objective_display_unit;
+void printSensitivities(std::ostream& out, const study::SolveReport& report) {
+  if (report.sensitivities.empty()) return;
+  const study::ProblemIdentity& r = report.problem;
+  const std::string objective = displayUnit(r);
   out << "sensitivity   d" << r.objective_name << "*/d(bound or constant), first order (from the multipliers):\n";
   int width = 10;  // the names' column, as wide as the longest
-  for (const ParameterSensitivity& s : r.sensitivities) width = std::max(width, static_cast<int>(s.name.size()));
-  for (const ParameterSensitivity& s : r.sensitivities) {
+  for (const ParameterSensitivity& s : report.sensitivities) width = std::max(width, static_cast<int>(s.name.size()));
+  for (const ParameterSensitivity& s : report.sensitivities) {
     const bool design = s.kind != "model constant";
     const double scale = design ? r.param_display_scale : 1.0;
     const std::string unit = design && !r.param_unit.empty() ? r.param_unit : s.unit;
     char line[160];
     std::snprintf(line, sizeof line, "  %-*s %-15s %10.5g %-6s %+11.4g %s/%s\n", width, s.name.c_str(), s.kind.c_str(),
-                  s.value * scale, unit.c_str(), s.derivative * r.objective_display_scale / scale,
+                  s.value * scale, unit.c_str(), s.derivative * displayScale(r) / scale,
                   objective.empty() ? "1" : objective.c_str(), unit.empty() ? "1" : unit.c_str());
     out << line;
   }
@@ -35,38 +66,39 @@ void printSensitivities(std::ostream& out, const SolutionRecord& r) {
 
 }  // namespace
 
-void printSummary(std::ostream& out, const TrajectoryProblem& problem, const SolveOutcome& o) {
-  const SolutionRecord& r = o.record;
-  out << "problem       " << r.problem << " (" << r.options.knots << " knots, "
-      << toString(r.options.transcription) << ", " << toString(r.options.formulation) << " parameters, " << toString(r.options.time_steps)
-      << " steps)\n";
-  out << "status        " << r.status << ": " << o.solver.message << "\n";
-  out << "iterations    " << r.iterations << " in " << format("%.3f", r.wall_time) << " s (f "
-      << r.objective_evaluations << ", g " << r.constraint_evaluations << ", grad "
-      << r.gradient_evaluations << ", jac " << r.jacobian_evaluations << ", hess "
-      << r.hessian_evaluations << "; " << r.hessian_approximation << " Hessian, " << r.scaling
-      << " scaling)\n";
-  if (r.trajectory.numKnots() == 0) return;
-  out << "t_f           " << format("%.3f", r.trajectory.duration() * 1e3) << " ms\n";
-  out << "objective     " << format("%.9g", r.objective) << "\n";
+void printSummary(std::ostream& out, const study::SolveReport& r) {
+  const study::ProblemIdentity& p = r.problem;
+  const SolverStats& solver = r.solver;
+  out << "problem       " << p.name << " (" << r.options.knots << " knots, " << toString(r.options.transcription)
+      << ", " << toString(r.options.formulation) << " parameters, " << toString(r.options.time_steps) << " steps)\n";
+  out << "status        " << statusName(solver.status) << ": " << solver.message << "\n";
+  out << "iterations    " << solver.iterations << " in " << format("%.3f", solver.wall_time) << " s (f "
+      << solver.objective_evaluations << ", g " << solver.constraint_evaluations << ", grad "
+      << solver.gradient_evaluations << ", jac " << solver.jacobian_evaluations << ", hess "
+      << solver.hessian_evaluations << "; " << solver.hessian << " Hessian, " << solver.scaling << " scaling)\n";
+  if (!r.hasIterate()) return;
+  out << "objective     " << p.objective_name << " = " << objectiveText(p, solver.objective) << "\n";
+  printReference(out, r);
+  // The duration has a line of its own only where it is not the objective, in seconds.
+  if (p.objective_name != "t_f") out << "t_f           " << format("%.6g", r.trajectory.duration()) << " s\n";
   if (r.options.time_steps == TimeSteps::kFree) {
     // Free steps that crowd their bounds are the sign of a transcription exploiting its
     // own discretisation error; the verification below says whether it did.
-    const Eigen::VectorXd h = r.trajectory.t.tail(r.trajectory.t.size() - 1) -
-                              r.trajectory.t.head(r.trajectory.t.size() - 1);
-    out << "steps         " << format("%.3f", h.minCoeff() * 1e3) << " to "
-        << format("%.3f", h.maxCoeff() * 1e3) << " ms (bounds " << format("%.3f", problem.min_step * 1e3)
-        << " to " << format("%.3f", problem.max_step * 1e3) << " ms)\n";
+    const Eigen::VectorXd h = r.trajectory.t.tail(r.trajectory.t.size() - 1) - r.trajectory.t.head(r.trajectory.t.size() - 1);
+    out << "steps         " << format("%.3f", h.minCoeff() * 1e3) << " to " << format("%.3f", h.maxCoeff() * 1e3)
+        << " ms\n";
   }
-  out << "params        ";
-  for (Eigen::Index i = 0; i < r.trajectory.p.size(); ++i)
-    out << (i ? ", " : "") << r.param_names[i] << " = "
-        << format("%.4f", r.trajectory.p(i) * problem.param_display_scale) << (problem.param_unit.empty() ? "" : " ")
-        << problem.param_unit;
-  out << "\n";
-  if (r.options.formulation == ParamFormulation::kAugmented)
-    out << "param spread  " << format("%.3g", r.param_spread.maxCoeff() * problem.param_display_scale)
-        << " " << problem.param_unit << " (largest max - min over knots)\n";
+  const std::string param_unit = p.param_unit.empty() ? "" : " " + p.param_unit;
+  if (r.trajectory.p.size() > 0) {
+    out << "params        ";
+    for (Eigen::Index i = 0; i < r.trajectory.p.size(); ++i)
+      out << (i ? ", " : "") << p.param_names[i] << " = " << format("%.4f", r.trajectory.p(i) * p.param_display_scale)
+          << param_unit;
+    out << "\n";
+    if (r.options.formulation == ParamFormulation::kAugmented)
+      out << "param spread  " << format("%.3g", r.param_spread.maxCoeff() * p.param_display_scale) << param_unit
+          << " (largest max - min over knots)\n";
+  }
   printSensitivities(out, r);
   if (r.verification.max_state_error.size() == 0) return;
   if (!r.residual.per_interval.empty()) {
@@ -74,17 +106,15 @@ void printSummary(std::ostream& out, const TrajectoryProblem& problem, const Sol
     for (size_t i = 1; i < r.residual.per_interval.size(); ++i)
       if (r.residual.per_interval[i] > r.residual.per_interval[worst]) worst = i;
     out << "residual      max " << format("%.3g", r.residual.max) << " (interval " << worst << "), sum "
-        << format("%.3g", r.residual.sum) << " over " << r.residual.per_interval.size()
-        << " intervals; largest defect " << format("%.3g", r.max_defect) << "\n";
+        << format("%.3g", r.residual.sum) << " over " << r.residual.per_interval.size() << " intervals; largest defect "
+        << format("%.3g", r.max_defect) << "\n";
   }
-  out << "verification  " << r.headline_state << " max deviation "
-      << format("%.3g", r.headline_error) << " " << problem.headline_unit << " (tolerance "
-      << format("%.1g", r.headline_tolerance) << "): " << (r.verified ? "PASSED" : "FAILED")
-      << "\n";
+  out << "verification  " << p.headline_state << " max deviation " << format("%.3g", r.headline_error) << " "
+      << p.headline_unit << " (tolerance " << format("%.1g", p.headline_tolerance)
+      << "): " << (r.verified ? "PASSED" : "FAILED") << "\n";
   Eigen::Index worst = 0;
   const double final_max = r.verification.final_state_error.maxCoeff(&worst);
-  out << "final knot    largest state deviation " << format("%.3g", final_max) << " ("
-      << r.state_names[worst] << ")\n";
+  out << "final knot    largest state deviation " << format("%.3g", final_max) << " (" << p.state_names[worst] << ")\n";
 }
 
 }  // namespace coopt

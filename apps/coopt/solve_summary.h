@@ -3,10 +3,12 @@
 
 #include <ostream>
 
-#include "solve_pipeline.h"
+#include "coopt/study/solve_report.h"
 
 namespace coopt {
 
-void printSummary(std::ostream& out, const TrajectoryProblem& problem, const SolveOutcome& outcome);
+/// The solve's status, cost, objective (in the problem's display unit), its error against a
+/// reference if the problem has one, the design, the sensitivities and the verification.
+void printSummary(std::ostream& out, const study::SolveReport& report);
 
 }  // namespace coopt

@@ -8,13 +8,13 @@
 
 #include "coopt/problem_registry.h"
 #include "solve_args.h"
-#include "sweep_plan.h"
+#include "coopt/study/sweep_plan.h"
 
 namespace coopt {
 
 /// DIR/sweep.csv, DIR/sweep.png and DIR/points/NNN/; with emit_jobs, only the job list of
 /// independent points (study_jobs.h) in that file.
-int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec,
+int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const study::SweepSpec& spec,
              const std::string& emit_jobs = "");
 
 struct ParetoSpec {

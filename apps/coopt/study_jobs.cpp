@@ -6,14 +6,26 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "continuation.h"
+#include "coopt/io/settings.h"
+#include "coopt/io/study_table.h"
+#include "coopt/study/continuation.h"
+#include "coopt/study/pareto_front.h"
 #include "exit_code.h"
 #include "plot_runner.h"
-#include "pareto_front.h"
-#include "study_table.h"
+#include "point_files.h"
 
 namespace coopt {
 namespace {
+
+using io::Job;
+using io::Labels;
+using io::RunOutcome;
+using study::ParetoMeasure;
+using study::ParetoRow;
+using study::PointResult;
+using study::StudyPoint;
+using study::SweepMode;
+using study::SweepSpec;
 
 const std::string& label(const RunOutcome& o, const std::string& key) {
   const auto it = o.labels.find(key);
@@ -32,7 +44,7 @@ double number(const RunOutcome& o, const std::string& key) {
 SweepSpec specOf(const RunOutcome& o) {
   SweepSpec spec;
   spec.param = label(o, "param");
-  spec.mode = parseSweepMode(label(o, "mode"));
+  spec.mode = study::parseSweepMode(label(o, "mode"));
   spec.from = number(o, "from");
   spec.to = number(o, "to");
   spec.steps = static_cast<int>(number(o, "steps"));
@@ -44,14 +56,7 @@ PointResult resultOf(const RunOutcome& o, const std::string& value_label) {
   PointResult r;
   r.index = static_cast<int>(number(o, "index"));
   r.value = number(o, value_label);
-  r.status = o.status;
-  r.converged = o.converged();
-  r.verified = o.verified;
-  r.objective = o.objective;
-  r.final_time = o.final_time;
-  r.params.assign(o.params.data(), o.params.data() + o.params.size());
-  r.iterations = o.iterations;
-  r.wall_time = o.wall_time;
+  r.run = o.run;
   r.warm_from = -1;
   return r;
 }
@@ -70,7 +75,7 @@ Job pointJob(const SolveArgs& study, const StudyPoint& point, const Labels& labe
   return job;
 }
 
-std::string exactNumber(double v) { return settingText("", v).substr(1); }
+std::string exactNumber(double v) { return io::exactText(v); }
 
 std::string shortNumber(double v) {
   char buf[32];
@@ -81,18 +86,13 @@ std::string shortNumber(double v) {
 // The table, the summary lines and the figure of a merged study; returns its status.
 int finishStudy(const std::string& kind, const std::vector<PointResult>& results, int expected,
                 const std::string& out) {
-  int status = studyExitCode(results);
+  int status = study::studyExitCode(results);
   if (static_cast<int>(results.size()) < expected && status == kSolved) status = kSolverFailed;
   if (runStudyPlot(kind, out) != 0) {
     std::cerr << "coopt: " << out << "/" << kind << ".csv is written, but its figure could not be made\n";
     return status == kSolved ? kPlotFailed : status;
   }
   return status;
-}
-
-StudyColumns columnsOf(const RunOutcome& o) {
-  return {o.objective_name, o.objective_display_unit, o.objective_display_scale,
-          o.param_names,    o.param_unit,             o.param_display_scale};
 }
 
 }  // namespace
@@ -104,7 +104,7 @@ std::vector<Job> sweepJobs(const SolveArgs& study, const SweepSpec& spec, const 
     jobs.push_back(pointJob(study, point,
                             {{"study", "sweep"}, {"index", std::to_string(point.index)},
                              {"value", exactNumber(point.value)}, {"param", spec.param},
-                             {"mode", toString(spec.mode)}, {"from", exactNumber(spec.from)},
+                             {"mode", study::toString(spec.mode)}, {"from", exactNumber(spec.from)},
                              {"to", exactNumber(spec.to)}, {"steps", std::to_string(spec.steps)}}));
   }
   return jobs;
@@ -134,26 +134,26 @@ std::vector<Job> paretoJobs(const SolveArgs& study, const ParetoMeasure& measure
 int reportSweep(const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table) {
   std::vector<PointResult> results;
   SweepSpec spec;
-  StudyColumns columns;
+  io::StudyColumns columns;
   try {
     spec = specOf(jobs.front());
     for (const RunOutcome& o : jobs) {
       results.push_back(resultOf(o, "value"));
-      if (results.back().converged) results.back().sensitivity = sweptSensitivity(spec, o.sensitivities);
+      if (results.back().converged()) results.back().sensitivity = study::sweptSensitivity(spec, o.run.sensitivities);
     }
-    columns = columnsOf(jobs.front());
+    columns = jobs.front().run.problem;
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
   std::sort(results.begin(), results.end(), [](const PointResult& a, const PointResult& b) { return a.index < b.index; });
-  table << "sweep         " << spec.param << " (" << toString(spec.mode) << "), " << results.size() << " of "
+  table << "sweep         " << spec.param << " (" << study::toString(spec.mode) << "), " << results.size() << " of "
         << spec.steps << " points gathered" << (missing ? ", " + std::to_string(missing) + " without an outcome" : "")
         << "\n";
   for (const PointResult& r : results) table << pointLine(r, spec.param + " = " + shortNumber(r.value)) << "\n";
   try {
     std::filesystem::create_directories(out);
-    writeSweepTable(out + "/sweep.csv", columns, spec, results);
+    io::writeSweepTable(out + "/sweep.csv", columns, spec, results);
   } catch (const std::exception& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -176,11 +176,12 @@ int reportPareto(const std::vector<RunOutcome>& jobs, int missing, const std::st
     for (const RunOutcome& o : jobs) {
       ParetoRow row{resultOf(o, "epsilon")};
       if (measure.kind == ParetoMeasure::Kind::kParam) {
-        if (measure.index >= o.params.size()) throw std::invalid_argument(o.dir + "/outcome.json: no parameter " + measure.name);
-        row.f2 = o.params(measure.index);
+        if (measure.index >= o.run.params.size())
+          throw std::invalid_argument(o.dir + "/outcome.json: no parameter " + measure.name);
+        row.f2 = o.run.params(measure.index);
       } else {
-        const auto peak = o.input_peaks.find(measure.name.substr(measure.name.find(':') + 1));
-        if (peak == o.input_peaks.end()) throw std::invalid_argument(o.dir + "/outcome.json: no input_peaks for " + measure.name);
+        const auto peak = o.run.input_peaks.find(measure.name.substr(measure.name.find(':') + 1));
+        if (peak == o.run.input_peaks.end()) throw std::invalid_argument(o.dir + "/outcome.json: no input_peaks for " + measure.name);
         row.f2 = peak->second;
       }
       if (row.result.index == 0) row.result.value = row.f2;  // the unconstrained optimum: its own F2
@@ -191,7 +192,7 @@ int reportPareto(const std::vector<RunOutcome>& jobs, int missing, const std::st
     return kBadInput;
   }
   std::sort(rows.begin(), rows.end(), [](const ParetoRow& a, const ParetoRow& b) { return a.result.index < b.result.index; });
-  markDominated(rows);
+  study::markDominated(rows);
   int on_front = 0;
   std::vector<PointResult> results;
   for (const ParetoRow& r : rows) {
@@ -204,7 +205,7 @@ int reportPareto(const std::vector<RunOutcome>& jobs, int missing, const std::st
         << (missing ? ", " + std::to_string(missing) + " without an outcome" : "") << "\n";
   try {
     std::filesystem::create_directories(out);
-    writeParetoTable(out + "/pareto.csv", columnsOf(jobs.front()), measure, rows);
+    io::writeParetoTable(out + "/pareto.csv", jobs.front().run.problem, measure, rows);
   } catch (const std::exception& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;

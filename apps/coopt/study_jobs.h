@@ -13,30 +13,31 @@
 #include <string>
 #include <vector>
 
-#include "job_list.h"
-#include "outcome_file.h"
-#include "pareto_measure.h"
-#include "run_outcome.h"
+#include "coopt/io/job_list.h"
+#include "coopt/io/outcome_file.h"
+#include "coopt/study/pareto_measure.h"
+#include "coopt/study/study_point.h"
+#include "coopt/study/sweep_plan.h"
 #include "solve_args.h"
-#include "study_point.h"
-#include "sweep_plan.h"
 
 namespace coopt {
 
 /// One job per point, each writing DIR/points/NNN, labelled study=sweep with its index,
 /// value and the sweep's own parameters (so a merge can rebuild the table alone).
-std::vector<Job> sweepJobs(const SolveArgs& study, const SweepSpec& spec, const std::vector<StudyPoint>& points);
+std::vector<io::Job> sweepJobs(const SolveArgs& study, const study::SweepSpec& spec,
+                              const std::vector<study::StudyPoint>& points);
 
 /// The labels of Pareto point `index` (epsilon NaN for point 0, the unconstrained optimum).
-Labels paretoLabels(const ParetoMeasure& measure, int index, double epsilon, int points);
+io::Labels paretoLabels(const study::ParetoMeasure& measure, int index, double epsilon, int points);
 
 /// One job per constrained point (points[1..]), each warm-started from point 0's
 /// DIR/points/000/solution.json, labelled study=pareto.
-std::vector<Job> paretoJobs(const SolveArgs& study, const ParetoMeasure& measure, const std::vector<StudyPoint>& points);
+std::vector<io::Job> paretoJobs(const SolveArgs& study, const study::ParetoMeasure& measure,
+                               const std::vector<study::StudyPoint>& points);
 
 /// coopt merge's reports for study=sweep and study=pareto: the table and the figure from the
 /// jobs' outcomes. Each returns the exit status (as the local study's).
-int reportSweep(const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table);
-int reportPareto(const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table);
+int reportSweep(const std::vector<io::RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table);
+int reportPareto(const std::vector<io::RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table);
 
 }  // namespace coopt

@@ -9,6 +9,8 @@
 
 namespace coopt {
 
+using io::RunOutcome;
+
 const std::map<std::string, StudyReport>& knownStudies() {
   static const std::map<std::string, StudyReport> studies = {
       {"multistart", [](const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table) {
@@ -23,11 +25,12 @@ int mergeStudies(const std::vector<std::string>& directories, const std::string&
   std::map<std::string, std::vector<RunOutcome>> by_study;
   int missing = 0;
   try {
-    const std::vector<RunOutcome> outcomes = collectOutcomes(directories, missing);
+    const std::vector<RunOutcome> outcomes = io::collectOutcomes(directories, missing);
     for (const RunOutcome& o : outcomes)
-      if (o.problem != outcomes.front().problem)
-        throw std::invalid_argument("mixed problems: " + outcomes.front().dir + " solved '" + outcomes.front().problem +
-                                    "', " + o.dir + " solved '" + o.problem + "'");
+      if (o.run.problem.name != outcomes.front().run.problem.name)
+        throw std::invalid_argument("mixed problems: " + outcomes.front().dir + " solved '" +
+                                    outcomes.front().run.problem.name + "', " + o.dir + " solved '" + o.run.problem.name +
+                                    "'");
     for (const RunOutcome& o : outcomes) {
       const auto study = o.labels.find("study");
       if (study == o.labels.end())

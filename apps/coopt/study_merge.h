@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "run_outcome.h"
+#include "coopt/io/outcome_file.h"
 
 namespace coopt {
 
 /// A study's report from its jobs' outcomes (one problem); missing counts the job folders
 /// without an outcome.json. Returns the exit status.
 using StudyReport =
-    std::function<int(const std::vector<RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table)>;
+    std::function<int(const std::vector<io::RunOutcome>& jobs, int missing, const std::string& out, std::ostream& table)>;
 
 /// The studies `coopt merge` knows, by the labels.study their jobs carry ("multistart").
 /// A new study (sweep, pareto) is one more entry.

@@ -4,15 +4,22 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "continuation.h"
-#include "study_jobs.h"
+#include "coopt/io/job_list.h"
+#include "coopt/io/study_table.h"
+#include "coopt/study/continuation.h"
 #include "exit_code.h"
+#include "job_hint.h"
 #include "plot_runner.h"
+#include "point_files.h"
 #include "study_commands.h"
-#include "study_table.h"
+#include "study_jobs.h"
 
 namespace coopt {
 namespace {
+
+using study::PointResult;
+using study::StudyPoint;
+using study::SweepSpec;
 
 std::string display(double si, const TrajectoryProblem& problem) {
   char buf[64];
@@ -24,11 +31,11 @@ std::string display(double si, const TrajectoryProblem& problem) {
 
 int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const SweepSpec& spec, const std::string& emit_jobs) {
   std::vector<StudyPoint> points;
-  TrajectoryProblem problem;
+  study::SolveSetup setup;
   try {
-    problem = prepareSolve(registry, study).problem;
-    points = sweepPoints(problem, spec);
-    checkPoints(registry, study, points);
+    setup = prepareSolve(registry, study);
+    points = study::sweepPoints(setup.problem, spec);
+    study::checkPoints(setup, points);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -37,7 +44,7 @@ int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const Swee
     SolveArgs anywhere = study;  // jobs may run in another folder: absolute output folders
     anywhere.out = std::filesystem::absolute(study.out).lexically_normal().string();
     try {
-      writeJobList(sweepJobs(anywhere, spec, points), emit_jobs);
+      io::writeJobList(io::currentProgram(), sweepJobs(anywhere, spec, points), emit_jobs);
     } catch (const std::runtime_error& e) {
       std::cerr << "coopt: " << e.what() << "\n";
       return kBadInput;
@@ -45,17 +52,18 @@ int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const Swee
     printHowToRunJobs(std::cout, emit_jobs, points.size(), anywhere.out);
     return kSolved;
   }
-  std::cout << "sweep " << problem.name << ": " << spec.param << " (" << toString(spec.mode) << ") from "
+  const TrajectoryProblem& problem = setup.problem;
+  std::cout << "sweep " << problem.name << ": " << spec.param << " (" << study::toString(spec.mode) << ") from "
             << display(spec.from, problem) << " to " << display(spec.to, problem) << " in " << points.size()
             << " points\n";
   std::vector<PointResult> results;
   try {
-    results = solveInSequence(
-        registry, study, points, study.out, nullptr, -1,
-        [&](const StudyPoint&, const SolveOutcome& o, PointResult& r) {
-          if (r.converged) r.sensitivity = sweptSensitivity(spec, o.record.sensitivities);
-        },
-        [&](const StudyPoint& point) { return spec.param + " = " + display(point.value, problem); });
+    PointPrinter printer(
+        study.out, [&](const StudyPoint& point) { return spec.param + " = " + display(point.value, problem); },
+        [&](const StudyPoint&, const study::SolveReport& report, PointResult& r) {
+          if (r.converged()) r.sensitivity = study::sweptSensitivity(spec, report.sensitivities);
+        });
+    results = study::solveInSequence(setup, points, nullptr, -1, printer);
   } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
@@ -64,22 +72,22 @@ int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const Swee
   // optimum worse than the best before it is a worse local optimum, not the design's cost:
   // say so (the table keeps what the solver found).
   const PointResult* best = nullptr;
-  for (size_t i = 0; eachPointLooser(spec) && i < results.size(); ++i) {
+  for (size_t i = 0; study::eachPointLooser(spec) && i < results.size(); ++i) {
     const PointResult& now = results[i];
-    if (!now.verified) continue;
-    if (best && now.objective > best->objective + 1e-6 * std::abs(best->objective))
+    if (!now.verified()) continue;
+    if (best && now.run.solver.objective > best->run.solver.objective + 1e-6 * std::abs(best->run.solver.objective))
       std::cerr << "coopt: point " << now.index << " (" << display(now.value, problem) << ") is worse than point "
                 << best->index << " though its bound is looser: a worse local optimum\n";
-    if (!best || now.objective < best->objective) best = &now;
+    if (!best || now.run.solver.objective < best->run.solver.objective) best = &now;
   }
   try {
-    writeSweepTable(study.out + "/sweep.csv", studyColumns(problem), spec, results);
+    io::writeSweepTable(study.out + "/sweep.csv", study::identityOf(problem), spec, results);
   } catch (const std::runtime_error& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
   std::cout << "wrote         " << study.out << "/sweep.csv and " << study.out << "/points/\n";
-  const int status = studyExitCode(results);
+  const int status = study::studyExitCode(results);
   if (runStudyPlot("sweep", study.out) != 0) {
     std::cerr << "coopt: " << study.out << "/sweep.csv is written, but its figure could not be made\n";
     return status == kSolved ? kPlotFailed : status;  // a failed point says more than a missing figure

@@ -71,4 +71,13 @@ void validate(const TrajectoryProblem& p) {
   if (!p.initial_guess) fail(p, "no initial guess");
 }
 
+std::string toString(ReferenceKind kind) {
+  switch (kind) {
+    case ReferenceKind::kExact: return "exact";
+    case ReferenceKind::kPublished: return "published";
+    case ReferenceKind::kNone: return "none";
+  }
+  return "none";
+}
+
 }  // namespace coopt

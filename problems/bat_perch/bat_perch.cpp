@@ -78,6 +78,8 @@ TrajectoryProblem makeProblem() {
   p.param_unit = "g";
   p.param_display_scale = 1.0 / kGram;
   p.initial_guess = [masses = p.param_bounds](int knots) { return initialGuess(masses, knots); };
+  // The thesis prints 266 ms (section 4.3), rounded to the millisecond.
+  p.reference = {0.266, ReferenceKind::kPublished, 0.5e-3, "thesis section 4.3, masses (10, 10, 30) g"};
   return p;
 }
 

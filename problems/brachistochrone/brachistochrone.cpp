@@ -87,8 +87,8 @@ TrajectoryProblem makeProblem() {
     return drawBrachistochrone(x, params(0), eta_max);
   };
   p.initial_guess = &initialGuess;
-  p.exact_objective = std::sqrt(kPi * kDistance / kGravity);  // see brachistochrone.h
-  p.exact_objective_source = "cycloid to its lowest point: t* = sqrt(pi D / g)";
+  p.reference = {std::sqrt(kPi * kDistance / kGravity), ReferenceKind::kExact, 0.0,  // see brachistochrone.h
+                 "cycloid to its lowest point: t* = sqrt(pi D / g)"};
   return p;
 }
 

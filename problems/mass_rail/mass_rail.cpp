@@ -80,8 +80,8 @@ TrajectoryProblem makeProblem() {
     return drawMassRail(x, lo, hi);
   };
   p.initial_guess = &initialGuess;
-  p.exact_objective = 2.0 * std::sqrt(kDistance * kMassLo / kMaxForce);  // see mass_rail.h
-  p.exact_objective_source = "bang-bang, lightest cart: t* = 2 sqrt(d m_lo / F_max)";
+  p.reference = {2.0 * std::sqrt(kDistance * kMassLo / kMaxForce), ReferenceKind::kExact, 0.0,  // see mass_rail.h
+                 "bang-bang, lightest cart: t* = 2 sqrt(d m_lo / F_max)"};
   return p;
 }
 

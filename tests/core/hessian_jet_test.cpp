@@ -1,11 +1,17 @@
-// HessianJet against closed-form first and second derivatives, and through Eigen's LLT.
+// HessianJet against closed-form first and second derivatives, through Eigen's LLT, against
+// finite differences for the functions it shares with ceres::Jet, and against ceres::Jet.
 #include "coopt/hessian_jet.h"
 
 #include <cmath>
 #include <memory>
+#include <ostream>
+#include <string>
+#include <tuple>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include "coopt/augmented_problem.h"
@@ -275,6 +281,231 @@ TEST(HessianJet, CostWrappersAndTheirPaddingGiveTheHessian) {
     for (int k : {0, 1, 3}) el_aug(i, k) = el(i == 3 ? 2 : i, k == 3 ? 2 : k);
   EXPECT_LT((hf_aug - ef_aug).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LT((hl_aug - el_aug).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+// The functions HessianJet shares with ceres::Jet, against central finite differences of
+// the same expression in double. Each case is f(x, y) on the variables z = (x, y), written
+// once as a generic lambda; its arguments are curved in z (x y, x^2, ...) so that phi''
+// and the cross terms count. The point keeps every kink and jump far from the steps.
+// The double overloads, for the lambdas and EveryCeresJetFunction below (HessianJet's and
+// ceres::Jet's are found by ADL):
+using ceres::BesselJ0, ceres::BesselJ1, ceres::BesselJn;
+using std::cbrt, std::ceil, std::copysign, std::erf, std::erfc, std::exp2, std::expm1,
+    std::fdim, std::floor, std::fma, std::fmax, std::fmin, std::hypot, std::log10,
+    std::log1p, std::log2, std::norm, std::pow, std::sin;
+#ifdef __cpp_lib_interpolate
+using std::lerp, std::midpoint;
+#endif
+
+struct FunctionCase {
+  std::string name, expr;
+  Vec z;
+  double (*value)(const double&, const double&);
+  J (*jet)(const J&, const J&);
+};
+std::ostream& operator<<(std::ostream& os, const FunctionCase& c) { return os << c.expr; }
+
+template <typename F>
+FunctionCase functionCase(const char* name, const char* expr, double x, double y, F f) {
+  FunctionCase c{name, expr, Vec(x, y), nullptr, nullptr};
+  c.value = f;  // a captureless generic lambda converts to both
+  c.jet = f;
+  return c;
+}
+#define COOPT_CASE(name, x0, y0, expr) \
+  functionCase(#name, #expr, x0, y0, [](const auto& x, const auto& y) { return expr; })
+
+// u = x y + x / 2 (|u| < 1 here), w = 2 + x^2 + y^2 > 1.
+#define U (x * y + 0.5 * x)
+#define W (2.0 + x * x + y * y)
+const FunctionCase kFunctionCases[] = {
+    COOPT_CASE(cbrt, 0.3, 0.4, cbrt(U)),
+    COOPT_CASE(cbrt_negative, -0.5, 0.6, cbrt(U)),
+    COOPT_CASE(exp2, 0.3, 0.4, exp2(U)),
+    COOPT_CASE(expm1, 0.3, 0.4, expm1(U)),
+    COOPT_CASE(log1p, -0.5, 0.6, log1p(U)),
+    COOPT_CASE(log2, 0.3, 0.4, log2(W)),
+    COOPT_CASE(log10, -0.5, 0.6, log10(W)),
+    COOPT_CASE(erf, 0.3, 0.4, erf(U)),
+    COOPT_CASE(erfc, -0.5, 0.6, erfc(U)),
+    COOPT_CASE(norm, 0.3, 0.4, norm(U)),
+    COOPT_CASE(floor, 0.3, 0.4, floor(3.0 * x + y)),  // 1.3: constant near z
+    COOPT_CASE(ceil, 0.3, 0.4, ceil(3.0 * x + y)),
+    COOPT_CASE(BesselJ0, 0.3, 0.4, BesselJ0(1.5 + U)),
+    COOPT_CASE(BesselJ1, -0.5, 0.6, BesselJ1(1.5 + U)),
+    COOPT_CASE(BesselJn_0, 0.3, 0.4, BesselJn(0, 1.5 + U)),
+    COOPT_CASE(BesselJn_1, 0.3, 0.4, BesselJn(1, 1.5 + U)),
+    COOPT_CASE(BesselJn_2, 0.3, 0.4, BesselJn(2, 1.5 + U)),
+    COOPT_CASE(BesselJn_3, -0.5, 0.6, BesselJn(3, 4.0 * W)),
+    COOPT_CASE(BesselJn_minus2, 0.3, 0.4, BesselJn(-2, 1.5 + U)),
+    COOPT_CASE(pow_double_jet, 0.3, 0.4, pow(2.5, U)),
+    COOPT_CASE(pow_double_jet_below_1, -0.5, 0.6, pow(0.3, W)),
+    COOPT_CASE(copysign_positive_sign, 0.3, 0.4, copysign(U, y - x)),
+    COOPT_CASE(copysign_negative_sign, 0.3, 0.4, copysign(U, x - y)),
+    COOPT_CASE(copysign_negative_magnitude, -0.5, 0.6, copysign(U, x * x)),
+    // fmax, fmin, fdim with jet-jet, jet-double and double-jet arguments, each branch.
+    // At (0.3, 0.4): u = 0.27 > v = 2 x^2 - y = -0.22; at (-0.5, 0.6): u = -0.55 < v = -0.1.
+    COOPT_CASE(fmax_jets_first, 0.3, 0.4, fmax(U, 2.0 * x * x - y)),
+    COOPT_CASE(fmax_jets_second, -0.5, 0.6, fmax(U, 2.0 * x * x - y)),
+    COOPT_CASE(fmax_jet_double_jet, 0.3, 0.4, fmax(U, 0.1)),
+    COOPT_CASE(fmax_jet_double_double, -0.5, 0.6, fmax(U, 0.1)),
+    COOPT_CASE(fmax_double_jet_double, -0.5, 0.6, fmax(0.1, U)),
+    COOPT_CASE(fmax_double_jet_jet, 0.3, 0.4, fmax(0.1, U)),
+    COOPT_CASE(fmin_jets_first, -0.5, 0.6, fmin(U, 2.0 * x * x - y)),
+    COOPT_CASE(fmin_jets_second, 0.3, 0.4, fmin(U, 2.0 * x * x - y)),
+    COOPT_CASE(fmin_jet_double_jet, -0.5, 0.6, fmin(U, 0.1)),
+    COOPT_CASE(fmin_jet_double_double, 0.3, 0.4, fmin(U, 0.1)),
+    COOPT_CASE(fmin_double_jet_double, 0.3, 0.4, fmin(0.1, U)),
+    COOPT_CASE(fmin_double_jet_jet, -0.5, 0.6, fmin(0.1, U)),
+    COOPT_CASE(fdim_jets_difference, 0.3, 0.4, fdim(U, 2.0 * x * x - y)),
+    COOPT_CASE(fdim_jets_zero, -0.5, 0.6, fdim(U, 2.0 * x * x - y)),
+    COOPT_CASE(fdim_jet_double_difference, 0.3, 0.4, fdim(U, 0.1)),
+    COOPT_CASE(fdim_jet_double_zero, -0.5, 0.6, fdim(U, 0.1)),
+    COOPT_CASE(fdim_double_jet_difference, -0.5, 0.6, fdim(0.1, U)),
+    COOPT_CASE(fdim_double_jet_zero, 0.3, 0.4, fdim(0.1, U)),
+    COOPT_CASE(hypot_3, 0.3, 0.4, hypot(U, x - y, 0.5 + x * x)),
+    COOPT_CASE(hypot_3_two_zero, -0.5, 0.6, hypot(x - x, x * y, 0.0 * y)),  // only y's part
+    COOPT_CASE(fma, 0.3, 0.4, fma(U, sin(x), y * y)),
+    COOPT_CASE(fma_curved, -0.5, 0.6, fma(W, U, x * y * y)),
+#ifdef __cpp_lib_interpolate
+    COOPT_CASE(lerp, 0.3, 0.4, lerp(U, y * y, x + 0.5)),
+    COOPT_CASE(lerp_extrapolated, -0.5, 0.6, lerp(W, U, 1.5 + x * y)),
+    COOPT_CASE(midpoint, 0.3, 0.4, midpoint(U, W)),
+#endif
+};
+#undef U
+#undef W
+#undef COOPT_CASE
+
+class HessianJetFunction : public ::testing::TestWithParam<FunctionCase> {};
+
+TEST_P(HessianJetFunction, MatchesFiniteDifferencesOfTheDoubleFunction) {
+  const FunctionCase& c = GetParam();
+  const auto value = [&](const Vec& z) { return c.value(z(0), z(1)); };
+  const auto jet = [&](const Vec& z) { return c.jet(J(z(0), 0), J(z(1), 1)); };
+  const J f = jet(c.z);
+  const double e = 1e-5, e2 = 1e-4;  // gradient steps; second differences of values
+  EXPECT_NEAR(f.a, value(c.z), 1e-14 * (1 + std::abs(f.a))) << c.expr;
+  EXPECT_TRUE(f.h == f.h.transpose()) << c.expr << ": asymmetric";
+  for (int i = 0; i < 2; ++i) {
+    const Vec di = e * Vec::Unit(i), d2i = e2 * Vec::Unit(i);
+    const double fd = (value(c.z + di) - value(c.z - di)) / (2 * e);
+    EXPECT_NEAR(f.v(i), fd, 1e-6 * (1 + std::abs(fd))) << c.expr << ", d/dz_" << i;
+    const Vec dv = (jet(c.z + di).v - jet(c.z - di).v) / (2 * e);  // column i of h
+    for (int k = 0; k < 2; ++k) {
+      const Vec d2k = e2 * Vec::Unit(k);
+      const double fd2 = (value(c.z + d2i + d2k) - value(c.z + d2i - d2k) -
+                          value(c.z - d2i + d2k) + value(c.z - d2i - d2k)) / (4 * e2 * e2);
+      EXPECT_NEAR(f.h(k, i), dv(k), 1e-6 * (1 + std::abs(dv(k))))
+          << c.expr << ", h(" << k << "," << i << ") by differences of the gradient";
+      EXPECT_NEAR(f.h(k, i), fd2, 1e-6 * (1 + std::abs(fd2)))
+          << c.expr << ", h(" << k << "," << i << ") by second differences";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(CeresJetFunctions, HessianJetFunction, ::testing::ValuesIn(kFunctionCases),
+                         [](const ::testing::TestParamInfo<FunctionCase>& info) { return info.param.name; });
+
+// The branches and special values the differences above stay away from.
+TEST(HessianJet, NonSmoothFunctionsTakeTheDocumentedBranch) {
+  const J F(0.5, 0), G = 0.5 + J(0.0, 1) * J(0.0, 1), nan(std::nan(""));
+  const auto same = [](const J& a, const J& b) { return a.a == b.a && a.v == b.v && a.h == b.h; };
+  EXPECT_TRUE(same(fmax(F, G), G) && same(fmin(F, G), F));  // ties: fmax g, fmin f
+  EXPECT_TRUE(same(fmax(F, 0.5), J(0.5)) && same(fmin(F, 0.5), F));
+  EXPECT_TRUE(same(fmax(0.5, G), G) && same(fmin(0.5, G), J(0.5)));
+  EXPECT_TRUE(same(fmax(F, nan), F) && same(fmax(nan, G), G) && same(fmin(F, nan), F) &&
+              same(fmin(nan, G), G));  // NaN is missing data
+  EXPECT_TRUE(same(fmax(F, std::nan("")), F) && same(fmin(std::nan(""), G), G));
+  EXPECT_TRUE(same(fdim(F, G), J(0.0)) && same(fdim(F, 0.5), J(0.0)) && same(fdim(0.5, G), J(0.0)));
+  EXPECT_TRUE(std::isnan(fdim(F, nan).a) && std::isnan(fdim(nan, 0.0).a) && std::isnan(fdim(0.0, nan).a));
+  // floor and ceil: zero derivatives also on the jump.
+  EXPECT_TRUE(same(floor(J(2.0, 0)), J(2.0)) && same(ceil(J(-2.0, 1)), J(-2.0)));
+  // copysign(f, g): g's sign, also a zero's, and none of g's derivatives.
+  const J X(0.5, 0), Y(-0.0, 1);
+  EXPECT_TRUE(same(copysign(X, Y), -X) && same(copysign(X, -Y), X) && same(copysign(-X, J(0.0, 1)), X));
+  // pow(s, g): s = 0 with g > 0 is a zero jet; s = 1 is constant.
+  EXPECT_TRUE(same(pow(0.0, G), J(0.0)) && same(pow(1.0, G), J(1.0)));
+}
+
+TEST(HessianJet, ClassificationAndQuietComparisonsUseTheValue) {
+  const J zero(0.0, 0), one(1.0, 1), sub(1e-310), neg(-0.0), nan(std::nan(""));
+  EXPECT_TRUE(isnormal(one) && !isnormal(zero) && !isnormal(sub) && !isnormal(nan));
+  EXPECT_EQ(fpclassify(zero), FP_ZERO);
+  EXPECT_EQ(fpclassify(one), FP_NORMAL);
+  EXPECT_EQ(fpclassify(sub), FP_SUBNORMAL);
+  EXPECT_EQ(fpclassify(nan), FP_NAN);
+  EXPECT_EQ(fpclassify(J(INFINITY)), FP_INFINITE);
+  EXPECT_TRUE(signbit(neg) && signbit(J(-1.0, 0)) && !signbit(zero) && !signbit(one));
+  for (const auto& [f, g, less] : {std::tuple<J, J, bool>{zero, one, true}, {one, zero, false}}) {
+    const double fa = f.a, ga = g.a;
+    for (const auto& [is, name] :
+         {std::pair<bool, const char*>{isless(f, g) == less && isless(f, ga) == less && isless(fa, g) == less,
+                                       "isless"},
+          {isgreater(g, f) == less && isgreater(g, fa) == less && isgreater(ga, f) == less, "isgreater"},
+          {islessequal(f, g) == less && islessequal(f, ga) == less && islessequal(fa, g) == less,
+           "islessequal"},
+          {isgreaterequal(g, f) == less && isgreaterequal(g, fa) == less && isgreaterequal(ga, f) == less,
+           "isgreaterequal"},
+          {islessgreater(f, g) && islessgreater(f, ga) && islessgreater(fa, g), "islessgreater"},
+          {!isunordered(f, g) && !isunordered(f, ga) && !isunordered(fa, g), "isunordered"}})
+      EXPECT_TRUE(is) << name << "(" << fa << ", " << ga << ")";
+  }
+  EXPECT_TRUE(islessequal(one, 1.0) && isgreaterequal(1.0, one) && !islessgreater(one, 1.0));
+  EXPECT_TRUE(isunordered(nan, one) && isunordered(nan, 1.0) && isunordered(1.0, nan));
+  EXPECT_FALSE(isless(nan, one) || isgreater(1.0, nan) || islessequal(nan, 1.0) ||
+               isgreaterequal(nan, nan) || islessgreater(nan, one));
+}
+
+TEST(HessianJet, NumericLimitsReturnJets) {
+  using L = std::numeric_limits<J>;
+  using D = std::numeric_limits<double>;
+  EXPECT_EQ(L::round_error().a, D::round_error());
+  EXPECT_EQ(L::denorm_min().a, D::denorm_min());
+  EXPECT_TRUE(std::isnan(L::signaling_NaN().a));
+  EXPECT_TRUE(L::denorm_min().v.isZero() && L::round_error().h.isZero());
+}
+
+// A generic functor over the whole shared set compiles with ceres::Jet, HessianJet and
+// double, and the two jets agree on the value and first derivatives.
+struct EveryCeresJetFunction {
+  template <typename T>
+  T operator()(const T& x, const T& y) const {
+    using std::abs, std::acos, std::asin, std::atan, std::atan2, std::cos, std::cosh, std::exp,
+        std::isfinite, std::isgreater, std::isgreaterequal, std::isinf, std::isless,
+        std::islessequal, std::islessgreater, std::isnan, std::isnormal, std::isunordered,
+        std::fpclassify, std::log, std::signbit, std::sinh, std::sqrt, std::tan, std::tanh;
+    const T u = x * y + 0.5 * x, w = 2.0 + x * x + y * y, c = T(0.25);
+    T r = cbrt(u) + exp2(u) + expm1(u) + log1p(u) + log2(w) + log10(w) + erf(u) + erfc(u) + norm(u);
+    r += floor(w) + ceil(u) + BesselJ0(u) + BesselJ1(u) + BesselJn(3, w) + pow(2.5, u) + pow(w, 1.5);
+    r += pow(w, u) + copysign(u, y) + hypot(x, y) + hypot(x, y, u) + fma(x, y, u) + atan2(y, x);
+    r += fmax(u, w) + fmax(u, 0.1) + fmax(0.1, u) + fmin(u, w) + fmin(u, 0.1) + fmin(0.1, u);
+    r += fdim(w, u) + fdim(u, 0.1) + fdim(3.0, w) + sin(u) * cos(u) + tan(u) + asin(u) + acos(u);
+    r += atan(u) + sinh(u) + cosh(u) + tanh(u) + exp(u) + log(w) + sqrt(w) + abs(u) + u / w + 1.0 / w;
+#ifdef __cpp_lib_interpolate
+    r += lerp(u, w, c) + midpoint(u, w);
+#endif
+    if (isfinite(u) && !isnan(u) && !isinf(u) && isnormal(u) && !signbit(w) && fpclassify(w) == FP_NORMAL)
+      r += u * w;
+    if (isless(u, w) && isgreater(w, 1.0) && islessequal(0.0, w) && isgreaterequal(w, u) &&
+        islessgreater(u, w) && !isunordered(u, w))
+      r -= c * w;
+    if (u < w && 0.0 < w && u <= 1.0 && 1.0 >= u && w > u && u != w && !(u == 1.0))
+      r *= c;
+    return r;
+  }
+};
+
+TEST(HessianJet, GenericFunctorMatchesCeresJet) {
+  const double x = 0.3, y = 0.4;
+  const EveryCeresJetFunction f;
+  const ceres::Jet<double, 2> c = f(ceres::Jet<double, 2>(x, 0), ceres::Jet<double, 2>(y, 1));
+  const J h = f(J(x, 0), J(y, 1));
+  const double d = f(x, y);
+  EXPECT_NEAR(h.a, d, 1e-14 * std::abs(d));
+  EXPECT_NEAR(c.a, d, 1e-14 * std::abs(d));
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(h.v(i), c.v(i), 1e-13 * (1 + std::abs(c.v(i)))) << "d/dz_" << i;
+  EXPECT_TRUE(h.h == h.h.transpose());
 }
 
 }  // namespace

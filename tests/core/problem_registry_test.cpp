@@ -1,4 +1,4 @@
-#include "coopt/problem_registry.h"
+#include "builtin_problems.h"
 
 #include <stdexcept>
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "coopt/problem_registry.h"
+#include "builtin_problems.h"
 
 namespace coopt {
 namespace {

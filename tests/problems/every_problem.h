@@ -3,7 +3,7 @@
 #pragma once
 
 #include "coopt/plugin.h"
-#include "coopt/problem_registry.h"
+#include "builtin_problems.h"
 
 namespace coopt::testing {
 

@@ -5,7 +5,9 @@
 // nesting it, Jet<Jet<double, N>, N>, does not compile with our plants: `2.0 * jet` has no
 // overload for the inner scalar, and Eigen's `Scalar(0)` (setZero, LLT) cannot construct
 // a nested Jet. HessianJet<N> carries the value, gradient and full Hessian of one
-// quantity with respect to N inputs, and works wherever ceres::Jet does in our functors.
+// quantity with respect to N inputs, and works wherever ceres::Jet does in our functors:
+// it has every operator and function ceres::Jet (Ceres 2.1) has, bar the deprecated
+// IsFinite, IsNaN, IsNormal and IsInfinite.
 //
 //   HessianJet<2> x(1.5, 0), y(-0.5, 1);        // the variables z_0 = 1.5, z_1 = -0.5
 //   HessianJet<2> f = sin(x * y) / (1.0 + x * x);
@@ -26,15 +28,29 @@
 //     STACK: call it on a thread with a normal (MB-sized) stack.
 //  4. Cost grows as N^2 per operation (a Jacobian's as N): the bat plant's Hessian
 //     (N = 18) costs about 8 of its Jacobians (benchmarks/README.md).
-//  5. Non-smooth functions (abs, comparisons, branches) give the derivatives of the branch
-//     taken; abs has zero second derivative, also at 0.
+//  5. Non-smooth functions give the derivatives of the branch taken, also on the kink or
+//     jump itself: abs (zero second derivative, also at 0; slope sign(f.a), so -1 at -0),
+//     comparisons and branches; floor and ceil (zero derivatives); fmax, fmin (at a tie
+//     fmax returns its second argument, fmin its first, as ceres::Jet); fdim (zero at a
+//     tie); copysign(f, g) (g's derivatives are dropped, also at g = 0, where
+//     ceres::Jet returns inf or NaN).
 //  6. pow(f, g) with a HessianJet exponent goes through log(f.a): it needs f.a > 0.
+//     pow(s, g) with a double base needs s > 0, or s = 0 with g.a > 0 (a zero jet); a
+//     negative s gives NaN derivatives.
 //  7. Eigen mixes HessianJets only with HessianJets (no ScalarBinaryOpTraits): a double
 //     matrix times a HessianJet matrix does not compile. The plants need no such mix.
+//  8. isfinite, isnan and isinf look at every part (a NaN in one derivative is a NaN);
+//     ceres::Jet's look at the value only. isnormal, fpclassify, signbit and the quiet
+//     comparisons (isless, ..., isunordered) look at the value only, as ceres::Jet's:
+//     zero derivatives are normal.
+//  9. Derivatives are infinite or NaN where phi' is: sqrt and cbrt at 0, log at 0, asin
+//     and acos at +-1, hypot at the origin. lerp and midpoint exist in C++20 only (as
+//     ceres::Jet's); BesselJ0, J1 and Jn use POSIX jn.
 #pragma once
 
 #include <cmath>
 #include <limits>
+#include <numeric>  // std::midpoint (C++20)
 #include <ostream>
 
 #include <Eigen/Core>
@@ -117,6 +133,18 @@ struct HessianJet {
   COOPT_HESSIAN_JET_COMPARISON(==)
   COOPT_HESSIAN_JET_COMPARISON(!=)
 #undef COOPT_HESSIAN_JET_COMPARISON
+  // The quiet comparisons too; they raise no floating-point exception on a NaN.
+#define COOPT_HESSIAN_JET_QUIET_COMPARISON(name)                                               \
+  friend bool name(const HessianJet& f, const HessianJet& g) { return std::name(f.a, g.a); } \
+  friend bool name(const HessianJet& f, double s) { return std::name(f.a, s); }              \
+  friend bool name(double s, const HessianJet& g) { return std::name(s, g.a); }
+  COOPT_HESSIAN_JET_QUIET_COMPARISON(isless)
+  COOPT_HESSIAN_JET_QUIET_COMPARISON(isgreater)
+  COOPT_HESSIAN_JET_QUIET_COMPARISON(islessequal)
+  COOPT_HESSIAN_JET_QUIET_COMPARISON(isgreaterequal)
+  COOPT_HESSIAN_JET_QUIET_COMPARISON(islessgreater)
+  COOPT_HESSIAN_JET_QUIET_COMPARISON(isunordered)
+#undef COOPT_HESSIAN_JET_QUIET_COMPARISON
 
   // Elementary functions: unary(f, phi, phi', phi'') at f.a.
   friend HessianJet sin(const HessianJet& f) {
@@ -167,6 +195,52 @@ struct HessianJet {
     const double s = std::sqrt(f.a), d1 = 0.5 / s;
     return unary(f, s, d1, -d1 * d1 / s);
   }
+  friend HessianJet exp2(const HessianJet& f) {
+    const double e = std::exp2(f.a), l = std::log(2.0);
+    return unary(f, e, e * l, e * l * l);
+  }
+  friend HessianJet expm1(const HessianJet& f) {  // phi' = exp, not expm1 + 1: exact for f << 0
+    const double e = std::exp(f.a);
+    return unary(f, std::expm1(f.a), e, e);
+  }
+  friend HessianJet log1p(const HessianJet& f) {
+    const double inv = 1.0 / (1.0 + f.a);
+    return unary(f, std::log1p(f.a), inv, -inv * inv);
+  }
+  friend HessianJet log2(const HessianJet& f) {
+    const double d1 = 1.0 / (f.a * std::log(2.0));
+    return unary(f, std::log2(f.a), d1, -d1 / f.a);
+  }
+  friend HessianJet log10(const HessianJet& f) {
+    const double d1 = 1.0 / (f.a * std::log(10.0));
+    return unary(f, std::log10(f.a), d1, -d1 / f.a);
+  }
+  friend HessianJet cbrt(const HessianJet& f) {  // phi'' = -2 phi' / (3 f): fine for f.a < 0
+    const double c = std::cbrt(f.a), d1 = 1.0 / (3.0 * c * c);
+    return unary(f, c, d1, -2.0 * d1 / (3.0 * f.a));
+  }
+  friend HessianJet erf(const HessianJet& f) {  // phi' = 2 exp(-f^2) / sqrt(pi)
+    const double d1 = 2.0 / std::sqrt(std::acos(-1.0)) * std::exp(-f.a * f.a);
+    return unary(f, std::erf(f.a), d1, -2.0 * f.a * d1);
+  }
+  friend HessianJet erfc(const HessianJet& f) {  // 1 - erf: the value stays accurate for f.a >> 1
+    const double d1 = -2.0 / std::sqrt(std::acos(-1.0)) * std::exp(-f.a * f.a);
+    return unary(f, std::erfc(f.a), d1, -2.0 * f.a * d1);
+  }
+  // std::norm of a real number is its square (not a norm).
+  friend HessianJet norm(const HessianJet& f) { return unary(f, f.a * f.a, 2.0 * f.a, 2.0); }
+  // Piecewise constant: zero derivatives, also at the jumps (pitfall 5).
+  friend HessianJet floor(const HessianJet& f) { return HessianJet(std::floor(f.a)); }
+  friend HessianJet ceil(const HessianJet& f) { return HessianJet(std::ceil(f.a)); }
+  // Bessel functions of the first kind: J_n' = (J_{n-1} - J_{n+1}) / 2 twice gives
+  // J_n'' = (J_{n-2} - 2 J_n + J_{n+2}) / 4, valid for every integer n (J_{-n} = (-1)^n J_n).
+  friend HessianJet BesselJn(int n, const HessianJet& f) {
+    const double j = ::jn(n, f.a);
+    return unary(f, j, 0.5 * (::jn(n - 1, f.a) - ::jn(n + 1, f.a)),
+                 0.25 * (::jn(n - 2, f.a) - 2.0 * j + ::jn(n + 2, f.a)));
+  }
+  friend HessianJet BesselJ0(const HessianJet& f) { return BesselJn(0, f); }  // jn(0, .) is j0
+  friend HessianJet BesselJ1(const HessianJet& f) { return BesselJn(1, f); }
   friend HessianJet abs(const HessianJet& f) {
     return linear(f, std::abs(f.a), std::copysign(1.0, f.a));
   }
@@ -176,6 +250,11 @@ struct HessianJet {
     const double d1 = b == 0.0 ? 0.0 : b * std::pow(f.a, b - 1.0);
     const double d2 = b == 0.0 || b == 1.0 ? 0.0 : b * (b - 1.0) * std::pow(f.a, b - 2.0);
     return unary(f, std::pow(f.a, b), d1, d2);
+  }
+  friend HessianJet pow(double s, const HessianJet& g) {  // exp(g log s): s > 0
+    if (s == 0.0 && g.a > 0.0) return HessianJet(0.0);     // 0^g = 0 for all g > 0
+    const double p = std::pow(s, g.a), l = std::log(s);
+    return unary(g, p, p * l, p * l * l);
   }
   // Two arguments: binary(f, g, phi, phi_f, phi_g, phi_ff, phi_fg, phi_gg).
   friend HessianJet pow(const HessianJet& f, const HessianJet& g) {  // exp(g log f): f.a > 0
@@ -193,6 +272,61 @@ struct HessianJet {
     return binary(x, y, n, x.a / n, y.a / n, y.a * y.a * c, -x.a * y.a * c, x.a * x.a * c);
   }
 
+  // Three arguments. hypot's Hessian in (x, y, z) is (I - u u^T) / n, u = (x, y, z) / n.
+  friend HessianJet hypot(const HessianJet& x, const HessianJet& y, const HessianJet& z) {
+    const double n = std::hypot(x.a, y.a, z.a), inv = 1.0 / n;
+    HessianJet r{NoInit()};
+    r.v = (x.a * x.v + y.a * y.v + z.a * z.v) * inv;
+    for (int j = 0; j < N; ++j)
+      r.h.col(j) = (x.a * x.h.col(j) + y.a * y.h.col(j) + z.a * z.h.col(j) + x.v * x.v(j) +
+                    y.v * y.v(j) + z.v * z.v(j) - r.v * r.v(j)) * inv;
+    r.a = n;
+    return r;
+  }
+  friend HessianJet fma(const HessianJet& x, const HessianJet& y, const HessianJet& z) {
+    HessianJet r{NoInit()};
+    product(x, y, r);
+    r.h += z.h;
+    r.v += z.v;
+    r.a = std::fma(x.a, y.a, z.a);  // x y + z rounded once
+    return r;
+  }
+#ifdef __cpp_lib_interpolate
+  friend HessianJet lerp(const HessianJet& a, const HessianJet& b, const HessianJet& t) {
+    HessianJet r = a + t * (b - a);  // bilinear: cross terms in (a, t) and (b, t) only
+    r.a = std::lerp(a.a, b.a, t.a);  // exact at t = 0 and 1, monotonic
+    return r;
+  }
+  friend HessianJet midpoint(const HessianJet& a, const HessianJet& b) {
+    HessianJet r = 0.5 * (a + b);
+    r.a = std::midpoint(a.a, b.a);  // no overflow for huge a.a, b.a
+    return r;
+  }
+#endif
+
+  // copysign(f, g) = sign(g) |f|: abs's derivatives times sign(g); g's are dropped (pitfall 5).
+  friend HessianJet copysign(const HessianJet& f, const HessianJet& g) {
+    return linear(f, std::copysign(f.a, g.a), std::copysign(1.0, f.a) * std::copysign(1.0, g.a));
+  }
+  // A NaN value is missing data: the other argument is returned (as std::fmax). Ties:
+  // fmax returns g, fmin f (as ceres::Jet).
+  friend HessianJet fmax(const HessianJet& f, const HessianJet& g) {
+    return std::isnan(g.a) || f.a > g.a ? f : g;
+  }
+  friend HessianJet fmin(const HessianJet& f, const HessianJet& g) {
+    return std::isnan(f.a) || g.a < f.a ? g : f;
+  }
+  // fdim(f, g) = f - g if f > g, else 0 (also at a tie); NaN if either value is NaN.
+  friend HessianJet fdim(const HessianJet& f, const HessianJet& g) {
+    return f.a > g.a ? f - g : HessianJet(std::isunordered(f.a, g.a) ? std::nan("") : 0.0);
+  }
+  friend HessianJet fmax(const HessianJet& f, double s) { return fmax(f, HessianJet(s)); }
+  friend HessianJet fmax(double s, const HessianJet& g) { return fmax(HessianJet(s), g); }
+  friend HessianJet fmin(const HessianJet& f, double s) { return fmin(f, HessianJet(s)); }
+  friend HessianJet fmin(double s, const HessianJet& g) { return fmin(HessianJet(s), g); }
+  friend HessianJet fdim(const HessianJet& f, double s) { return fdim(f, HessianJet(s)); }
+  friend HessianJet fdim(double s, const HessianJet& g) { return fdim(HessianJet(s), g); }
+
   // Classification looks at every part: a NaN in one derivative is a NaN.
   friend bool isfinite(const HessianJet& f) {
     return std::isfinite(f.a) && f.v.allFinite() && f.h.allFinite();
@@ -201,6 +335,10 @@ struct HessianJet {
   friend bool isinf(const HessianJet& f) {
     return std::isinf(f.a) || f.v.array().isInf().any() || f.h.array().isInf().any();
   }
+  // The value only (pitfall 8).
+  friend bool isnormal(const HessianJet& f) { return std::isnormal(f.a); }
+  friend int fpclassify(const HessianJet& f) { return std::fpclassify(f.a); }
+  friend bool signbit(const HessianJet& f) { return std::signbit(f.a); }
   friend std::ostream& operator<<(std::ostream& os, const HessianJet& f) {
     return os << "[" << f.a << " ; " << f.v.transpose() << "]";
   }
@@ -317,5 +455,8 @@ class numeric_limits<coopt::HessianJet<N>> : public numeric_limits<double> {
   static J epsilon() noexcept { return J(numeric_limits<double>::epsilon()); }
   static J infinity() noexcept { return J(numeric_limits<double>::infinity()); }
   static J quiet_NaN() noexcept { return J(numeric_limits<double>::quiet_NaN()); }
+  static J signaling_NaN() noexcept { return J(numeric_limits<double>::signaling_NaN()); }
+  static J round_error() noexcept { return J(numeric_limits<double>::round_error()); }
+  static J denorm_min() noexcept { return J(numeric_limits<double>::denorm_min()); }
 };
 }  // namespace std

@@ -2,7 +2,7 @@
 //
 // Each folder under problems/ that has a CMakeLists.txt is discovered by CMake and
 // defines `void coopt::problems::register_<folder>(coopt::ProblemRegistry&)`; the build
-// generates the function that calls them all (builtinProblems()). A name is looked up
+// generates the function that calls them all (builtinProblems(), in problems/builtin_problems.h). A name is looked up
 // once per command, never in an evaluation loop.
 #pragma once
 
@@ -31,8 +31,5 @@ class ProblemRegistry {
  private:
   std::vector<ProblemEntry> entries_;
 };
-
-/// Every problem built into this copy of coopt (generated at configure time).
-const ProblemRegistry& builtinProblems();
 
 }  // namespace coopt

@@ -29,6 +29,25 @@ struct Box {
   Eigen::VectorXd lower, upper;
 };
 
+/// Where a reference objective comes from, which says how far it can be trusted.
+enum class ReferenceKind {
+  kNone,       ///< no reference
+  kExact,      ///< a closed form, to the last digit
+  kPublished,  ///< a figure printed elsewhere, rounded to the digits given
+};
+
+struct ReferenceObjective {
+  double value = std::numeric_limits<double>::quiet_NaN();  ///< SI
+  ReferenceKind kind = ReferenceKind::kNone;
+  /// How far the true value may be from `value`: 0 for a closed form, half a unit of the last
+  /// printed digit for a published figure (266 ms: 0.5 ms).
+  double uncertainty = 0.0;
+  std::string source;  ///< e.g. "thesis section 4.3" or the closed form
+};
+
+/// "exact", "published" or "none".
+std::string toString(ReferenceKind kind);
+
 struct TrajectoryProblem {
   std::string name;
   std::string description;
@@ -62,10 +81,9 @@ struct TrajectoryProblem {
   std::string headline_unit;            ///< for display only, e.g. "rad"
   std::string param_unit;               ///< for display only, e.g. "g"
   double param_display_scale = 1.0;     ///< SI value times this is shown in param_unit
-  /// The continuous problem's optimal objective where a closed form is known (NaN if not);
-  /// benchmarks measure the discretisation error against it, nothing else reads it.
-  double exact_objective = std::numeric_limits<double>::quiet_NaN();
-  std::string exact_objective_source;   ///< where exact_objective comes from, for reports
+  /// The continuous problem's optimal objective known from elsewhere (a closed form, a
+  /// published figure); every solve reports its error against it, benchmarks fit orders to it.
+  ReferenceObjective reference;
   /// The robot's outlines at a state, for figures and animations (coopt/drawing.h); may be empty.
   Drawing drawing;
   /// A guess for a given number of knots; must not use the answer.

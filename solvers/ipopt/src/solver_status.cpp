@@ -18,9 +18,16 @@ std::string statusName(SolverStatus s) {
     case SolverStatus::kInvalidProblemDefinition: return "Invalid_Problem_Definition";
     case SolverStatus::kInvalidOption: return "Invalid_Option";
     case SolverStatus::kInvalidNumberDetected: return "Invalid_Number_Detected";
+    case SolverStatus::kNotSolved: return "Not_Solved";
     case SolverStatus::kInternalError: return "Internal_Error";
   }
   return "Internal_Error";
+}
+
+SolverStatus statusFromName(const std::string& name) {
+  for (int s = 0; s <= static_cast<int>(SolverStatus::kInternalError); ++s)
+    if (statusName(static_cast<SolverStatus>(s)) == name) return static_cast<SolverStatus>(s);
+  return SolverStatus::kInternalError;
 }
 
 std::string statusMessage(SolverStatus s) {
@@ -39,6 +46,7 @@ std::string statusMessage(SolverStatus s) {
     case SolverStatus::kInvalidProblemDefinition: return "the problem definition is invalid (e.g. inconsistent bounds)";
     case SolverStatus::kInvalidOption: return "an Ipopt option was rejected";
     case SolverStatus::kInvalidNumberDetected: return "the model returned a non-finite value where the solver could not recover";
+    case SolverStatus::kNotSolved: return "the solve did not run";
     case SolverStatus::kInternalError: return "Ipopt failed internally";
   }
   return "Ipopt failed internally";

@@ -16,27 +16,18 @@
 
 #include "coopt/ipopt_options.h"
 #include "coopt/nlp.h"
-#include "coopt/solver_status.h"
+#include "coopt/solver_stats.h"
 
 namespace coopt {
 
-struct SolverResult {
-  SolverStatus status = SolverStatus::kInternalError;
-  std::string message;      ///< statusMessage(status), or what was wrong with an option
+/// The result of a solve: how it ended and what it cost (SolverStats, which reports keep),
+/// with the last iterate and its multipliers (which only the transcription can interpret).
+struct SolverResult : SolverStats {
   Eigen::VectorXd z;        ///< the last iterate (the solution when isSuccess(status))
   /// Ipopt's multipliers at z, unscaled, with grad F + J^T lambda - z_lower + z_upper = 0 and
   /// z_lower, z_upper >= 0: at an optimum, dF*/d(lower bound) = z_lower and
   /// dF*/d(upper bound) = -z_upper, dF*/d(g_l or g_u of an active row) = -lambda.
   Eigen::VectorXd lower_bound_multipliers, upper_bound_multipliers, constraint_multipliers;
-  double objective = 0.0;
-  int iterations = 0;
-  double wall_time = 0.0;   ///< seconds spent in Ipopt, evaluations included
-  std::string hessian;       ///< the Hessian used: "exact" or "limited-memory"
-  std::string scaling;       ///< the scaling used: "auto" (the NLP's factors), "gradient-based", "off", or
-                             ///< another Ipopt nlp_scaling_method named with a raw option
-  double evaluation_time = 0.0;  ///< of which in the NLP's evaluations (the rest is Ipopt's)
-  long objective_evaluations = 0, gradient_evaluations = 0;
-  long constraint_evaluations = 0, jacobian_evaluations = 0, hessian_evaluations = 0;
 };
 
 class IpoptSolver {

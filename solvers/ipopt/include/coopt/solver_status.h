@@ -20,6 +20,7 @@ enum class SolverStatus {
   kInvalidProblemDefinition,
   kInvalidOption,
   kInvalidNumberDetected,
+  kNotSolved,  ///< never ran (a study point refused before its solve)
   kInternalError,
 };
 
@@ -27,6 +28,8 @@ enum class SolverStatus {
 std::string statusName(SolverStatus status);
 /// One sentence a user can act on.
 std::string statusMessage(SolverStatus status);
+/// The status of a name statusName gives; kInternalError for any other text.
+SolverStatus statusFromName(const std::string& name);
 /// True for a converged point (to the tolerance, or to the acceptable tolerance).
 bool isSuccess(SolverStatus status);
 

@@ -1,0 +1,45 @@
+// point_files.h: the command line's side of a study's points: each point's folder
+// DIR/points/NNN, its files, its line on stdout, and its `coopt solve` arguments when it
+// is emitted as a job.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "coopt/study/continuation.h"
+#include "solve_args.h"
+
+namespace coopt {
+
+/// DIR/points/NNN (three digits, more when needed).
+std::string pointDirectory(const std::string& study_directory, int index);
+
+/// The study's solve arguments with the point's edits as --set settings and its folder as
+/// --out; a point that starts from another gets that point's solution.json as --init.
+SolveArgs pointSolveArgs(const SolveArgs& study, const study::StudyPoint& point, const std::string& study_directory);
+
+/// Writes a point's files: solution.json and trajectory.csv when it converged and is
+/// verified, else its last point as failed.json (and no stale solution.json from an earlier
+/// run beside it).
+void writePointFiles(const study::SolveReport& report, const std::string& point_directory);
+
+/// The line printed for a solved point: index, what it is, status, J, iterations, time.
+std::string pointLine(const study::PointResult& result, const std::string& what);
+
+/// The continuation observer of `coopt sweep` and `coopt pareto`: a line per point on
+/// stdout, the point's files in DIR/points/NNN, and `more` for the study's own columns.
+class PointPrinter : public study::ContinuationObserver {
+ public:
+  using More = std::function<void(const study::StudyPoint&, const study::SolveReport&, study::PointResult&)>;
+  PointPrinter(std::string directory, std::function<std::string(const study::StudyPoint&)> describe, More more = {})
+      : directory_(std::move(directory)), describe_(std::move(describe)), more_(std::move(more)) {}
+  void solved(const study::StudyPoint& point, const study::SolveReport& report, study::PointResult& result) override;
+  void refused(const study::StudyPoint& point, const std::string& why, study::PointResult& result) override;
+
+ private:
+  std::string directory_;
+  std::function<std::string(const study::StudyPoint&)> describe_;
+  More more_;
+};
+
+}  // namespace coopt

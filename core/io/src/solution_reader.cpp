@@ -1,0 +1,108 @@
+#include "coopt/io/solution_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace coopt::io {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void refuse(const std::string& path, const std::string& what) {
+  throw std::invalid_argument(path + ": " + what);
+}
+
+// Line and column (from 1) of a byte offset, for parse errors.
+std::string position(const std::string& text, size_t byte) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+const json& field(const json& j, const char* name, const std::string& path) {
+  if (!j.is_object() || !j.contains(name)) refuse(path, std::string("no field \"") + name + "\"");
+  return j.at(name);
+}
+
+double number(const json& v, const std::string& what, const std::string& path) {
+  if (!v.is_number()) refuse(path, what + " is not a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) refuse(path, what + " is not finite");
+  return d;
+}
+
+Eigen::VectorXd vector(const json& v, Eigen::Index size, const std::string& what, const std::string& path) {
+  if (!v.is_array() || (size >= 0 && static_cast<Eigen::Index>(v.size()) != size))
+    refuse(path, what + " must be an array" + (size >= 0 ? " of " + std::to_string(size) + " numbers" : ""));
+  Eigen::VectorXd out(v.size());
+  for (size_t i = 0; i < v.size(); ++i) out(i) = number(v[i], what + "[" + std::to_string(i) + "]", path);
+  return out;
+}
+
+void expectNames(const json& j, const char* key, const std::vector<std::string>& names, const std::string& path) {
+  const json& v = field(j, key, path);
+  if (!v.is_array() || v.size() != names.size()) refuse(path, std::string(key) + " do not match the problem's");
+  for (size_t i = 0; i < names.size(); ++i)
+    if (!v[i].is_string() || v[i].get<std::string>() != names[i])
+      refuse(path, std::string(key) + "[" + std::to_string(i) + "] is not \"" + names[i] + "\"");
+}
+
+}  // namespace
+
+Trajectory readSolutionTrajectory(const std::string& path, const TrajectoryProblem& problem) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) refuse(path, "cannot be read");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return parseSolutionTrajectory(buffer.str(), path, problem);
+}
+
+Trajectory parseSolutionTrajectory(const std::string& text, const std::string& path,
+                                   const TrajectoryProblem& problem) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    refuse(path, "is not JSON (" + position(text, e.byte > 0 ? e.byte - 1 : 0) + ")");
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
+    refuse(path, std::string("is not usable JSON (") + e.what() + ")");
+  }
+  const json& name = field(j, "problem", path);
+  if (!name.is_string()) refuse(path, "\"problem\" is not a string");
+  if (name.get<std::string>() != problem.name)
+    refuse(path, "is a solution of '" + name.get<std::string>() + "', not of '" + problem.name + "'");
+  const Plant& plant = *problem.plant;
+  expectNames(j, "state_names", plant.stateNames(), path);
+  expectNames(j, "input_names", plant.inputNames(), path);
+  expectNames(j, "param_names", plant.paramNames(), path);
+
+  Trajectory tr;
+  tr.t = vector(field(j, "t", path), -1, "t", path);
+  const Eigen::Index rows = tr.t.size();
+  if (rows < 2) refuse(path, "t needs at least 2 entries");
+  for (Eigen::Index k = 1; k < rows; ++k)
+    if (tr.t(k) < tr.t(k - 1)) refuse(path, "t decreases at entry " + std::to_string(k));
+  if (!(tr.duration() > 0.0)) refuse(path, "t spans no time");
+  const json& x = field(j, "x", path);
+  const json& u = field(j, "u", path);
+  if (!x.is_array() || static_cast<Eigen::Index>(x.size()) != rows) refuse(path, "x needs a row per entry of t");
+  if (!u.is_array() || static_cast<Eigen::Index>(u.size()) != rows) refuse(path, "u needs a row per entry of t");
+  tr.x.resize(rows, plant.numStates());
+  tr.u.resize(rows, plant.numInputs());
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    const std::string at = "[" + std::to_string(k) + "]";
+    tr.x.row(k) = vector(x[k], plant.numStates(), "x" + at, path).transpose();
+    tr.u.row(k) = vector(u[k], plant.numInputs(), "u" + at, path).transpose();
+  }
+  tr.p = vector(field(j, "params", path), plant.numParams(), "params", path);
+  return tr;
+}
+
+}  // namespace coopt::io

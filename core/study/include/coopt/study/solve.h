@@ -1,0 +1,59 @@
+// coopt/study/solve.h: one solve from problem to verified report, the call every front end
+// makes (the command line, the studies, the tests, your program):
+//
+//   coopt::TrajectoryProblem problem = makeMyProblem();
+//   coopt::study::SolveOptions options;       // the problem's own defaults, Ipopt's defaults
+//   options.collocation.knots = 41;
+//   coopt::study::SolveReport r = coopt::study::solve(problem, options);
+//   if (r.good()) std::cout << r.solver.objective << "\n";
+//
+// It transcribes with DesignCollocation, checks that the dynamics are finite where the
+// solve starts, solves with Ipopt, reports the sensitivities, re-simulates the optimal
+// inputs (coopt/open_loop_verification.h) and estimates the error per interval.
+//
+// Pitfalls:
+//  1. Bad input (a malformed problem, bad options, a guess the dynamics cannot evaluate)
+//     throws std::invalid_argument; a solver failure does not throw: it is in r.solver.status
+//     (an option Ipopt refuses: SolverStatus::kInvalidOption, r.solver.message says which).
+//  2. Ipopt's linear solver, MUMPS, is not thread-safe: never run two solves at once in one
+//     process. Studies run in sequence, or in child processes (coopt/study/multistart.h).
+//  3. It writes nothing and prints nothing; coopt/io/solution_files.h writes the report.
+#pragma once
+
+#include <optional>
+
+#include "coopt/collocation_options.h"
+#include "coopt/ipopt_options.h"
+#include "coopt/open_loop_verification.h"
+#include "coopt/study/solve_report.h"
+#include "coopt/trajectory.h"
+#include "coopt/trajectory_problem.h"
+
+namespace coopt::study {
+
+struct SolveOptions {
+  /// How to transcribe; a field left at its default takes the problem's (see resolved()).
+  std::optional<CollocationOptions> collocation;
+  /// Ipopt's settings.
+  IpoptOptions ipopt;
+  /// The re-simulation's tolerances.
+  VerificationOptions verification;
+  /// Start here (resampled onto the mesh) instead of the problem's guess.
+  std::optional<Trajectory> warm_start;
+};
+
+/// The collocation options a solve uses: options.collocation if set, else the problem's defaults.
+CollocationOptions collocationOf(const TrajectoryProblem& problem, const SolveOptions& options);
+
+/// A problem with the options to solve it: what typed edits (coopt/study/problem_edit.h)
+/// change, and what a study point starts from.
+struct SolveSetup {
+  TrajectoryProblem problem;
+  SolveOptions options;
+};
+
+/// Solves `problem` (see the file comment).
+SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options = {});
+inline SolveReport solve(const SolveSetup& setup) { return solve(setup.problem, setup.options); }
+
+}  // namespace coopt::study

@@ -1,0 +1,101 @@
+// coopt/study/solve_report.h: what one solve returns, and the summary of it that studies
+// keep. Each part is defined once and composed: the problem's identity (names, units,
+// bounds, how to display them), the solver's statistics (coopt/solver_stats.h), the
+// trajectory, the verification and the sensitivities.
+//
+//   coopt::study::SolveReport r = coopt::study::solve(problem, options);
+//   if (r.solver.converged() && r.verified) use(r.trajectory);
+//   coopt::study::RunSummary s = coopt::study::summarize(r);  // what a table row needs
+#pragma once
+
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "coopt/collocation_options.h"
+#include "coopt/constraint_violations.h"
+#include "coopt/design_sensitivity.h"
+#include "coopt/drawing.h"
+#include "coopt/open_loop_verification.h"
+#include "coopt/residual_error.h"
+#include "coopt/solver_stats.h"
+#include "coopt/trajectory.h"
+#include "coopt/trajectory_problem.h"
+
+namespace coopt::study {
+
+/// What a problem is called and how its numbers read, taken once from the TrajectoryProblem.
+struct ProblemIdentity {
+  std::string name;
+  std::vector<std::string> state_names, input_names, param_names;
+  std::vector<std::string> state_units, input_units, param_units;  ///< SI; empty if not given
+  Box state_bounds, input_bounds, param_bounds;
+  std::string param_unit;            ///< display unit of the parameters, e.g. "g"
+  double param_display_scale = 1.0;  ///< SI value times this is shown in param_unit
+  std::string objective_name = "J";  ///< e.g. "t_f"
+  std::string objective_unit;        ///< SI, e.g. "s"
+  std::string objective_display_unit;  ///< e.g. "ms"
+  double objective_display_scale = 1.0;
+  std::string headline_state, headline_unit;  ///< the state the verification reports, e.g. "q_y", "rad"
+  double headline_tolerance = 0.0;
+  ReferenceObjective reference;  ///< the optimum known from elsewhere, if any
+};
+
+/// The identity of `problem` (which must be valid: coopt::validate).
+ProblemIdentity identityOf(const TrajectoryProblem& problem);
+
+/// The robot's bodies at one instant (coopt/drawing.h).
+struct DrawingFrame {
+  double t = 0.0;
+  std::vector<Body> bodies;
+};
+
+struct SolveReport {
+  ProblemIdentity problem;
+  CollocationOptions options;  ///< as solved (knots resolved)
+  SolverStats solver;
+  Trajectory trajectory;         ///< SI; t from 0; a row per node; empty if the solver stopped before iterating
+  Eigen::VectorXd param_spread;  ///< max - min of each alpha copy over the knots (augmented formulation)
+  /// What each design bound and model constant is worth at the optimum
+  /// (coopt/design_sensitivity.h); empty unless the solve converged.
+  std::vector<ParameterSensitivity> sensitivities;
+  // The check of the returned point against the physics.
+  double max_defect = 0.0;          ///< largest |defect|
+  ResidualErrors residual;          ///< the per-interval error estimate (coopt/residual_error.h)
+  VerificationReport verification;  ///< the open-loop re-simulation
+  double headline_error = 0.0;      ///< verification.max_state_error of the headline state
+  bool verified = false;            ///< finite, and headline_error within the problem's tolerance
+  // After a failed solve: what is violated, and where values stop being finite.
+  std::vector<Violation> violations;
+  std::string first_non_finite;
+  std::vector<DrawingFrame> frames;  ///< the problem's drawing along the trajectory; empty if none
+
+  bool hasIterate() const { return trajectory.numKnots() > 0; }
+  /// Converged and verified: a result to keep.
+  bool good() const { return solver.converged() && verified; }
+};
+
+/// What a study keeps of one run: enough for a table row, clustering and a merge, and
+/// what outcome.json holds (coopt/io/outcome_file.h reads it back into this).
+struct RunSummary {
+  ProblemIdentity problem;
+  SolverStats solver;
+  bool verified = false;
+  double headline_error = std::numeric_limits<double>::quiet_NaN();
+  double final_time = std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd params;  ///< SI; NaN where the solver stopped before iterating
+  std::vector<ParameterSensitivity> sensitivities;
+  std::map<std::string, double> input_peaks;  ///< max |u| over the nodes, by input; NaN before an iterate
+
+  bool good() const { return solver.converged() && verified; }
+};
+
+RunSummary summarize(const SolveReport& report);
+
+/// J - reference of a report with an iterate (SI); NaN when the problem has no reference.
+double referenceError(const SolveReport& report);
+
+}  // namespace coopt::study

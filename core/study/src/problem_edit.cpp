@@ -1,0 +1,140 @@
+#include "coopt/study/problem_edit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace coopt::study {
+namespace {
+
+int indexOf(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+std::string text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void checkRange(const std::string& what, double lo, double hi) {
+  if (std::isnan(lo) || std::isnan(hi)) throw std::invalid_argument(what + ": a bound is not a number");
+  if (lo > hi) throw std::invalid_argument(what + ": lower bound " + text(lo) + " is above upper bound " + text(hi));
+}
+
+// The unit row of `bc` on `state`, or -1.
+int conditionRow(const LinearKnotConstraint& bc, int state) {
+  int row = -1;
+  for (int r = 0; r < bc.rows(); ++r)
+    if (bc.A(r, state) == 1.0 && bc.A.row(r).cwiseAbs().sum() == 1.0) row = r;
+  return row;
+}
+
+void setCondition(LinearKnotConstraint& bc, int state, const edit::BoundaryValue& e) {
+  const std::string what = std::string(e.boundary == edit::kInitial ? "initial." : "final.") + e.state;
+  int row = conditionRow(bc, state);
+  if (!e.value) {
+    if (row < 0) throw std::invalid_argument(what + ": has no condition to free");
+    const int keep = bc.rows() - 1;
+    for (int r = row; r < keep; ++r) bc.A.row(r) = bc.A.row(r + 1), bc.b(r) = bc.b(r + 1);
+    bc.A.conservativeResize(keep, Eigen::NoChange);
+    bc.b.conservativeResize(keep);
+    return;
+  }
+  if (!std::isfinite(*e.value)) throw std::invalid_argument(what + ": a boundary value must be finite");
+  if (row < 0) {
+    row = bc.rows();
+    bc.A.conservativeResize(row + 1, Eigen::NoChange);
+    bc.b.conservativeResize(row + 1);
+    bc.A.row(row).setZero();
+    bc.A(row, state) = 1.0;
+  }
+  bc.b(row) = *e.value;
+}
+
+// One function per kind of edit, chosen by overload (std::visit): no string switch.
+struct Applier {
+  SolveSetup& s;
+  CollocationOptions& c;
+
+  void operator()(const edit::Knots& e) const {
+    if (e.knots < 2 || e.knots > 100000)
+      throw std::invalid_argument("knots: " + std::to_string(e.knots) + " is not a knot count in 2..100000");
+    c.knots = e.knots;
+  }
+  void operator()(const edit::SetTranscription& e) const { c.transcription = e.transcription; }
+  void operator()(const edit::SetFormulation& e) const { c.formulation = e.formulation; }
+  void operator()(const edit::SetTimeSteps& e) const { c.time_steps = e.time_steps; }
+  void operator()(const edit::SetQuadrature& e) const { c.quadrature = e.quadrature; }
+  void operator()(const edit::Duration& e) const {
+    checkRange("duration", e.lower, e.upper);
+    s.problem.min_duration = e.lower, s.problem.max_duration = e.upper;
+  }
+  void operator()(const edit::Step& e) const {
+    checkRange("step", e.lower, e.upper);
+    s.problem.min_step = e.lower, s.problem.max_step = e.upper;
+  }
+  void operator()(const edit::Bounds& e) const {
+    checkRange("bounds." + e.name, e.lower, e.upper);
+    const Plant& plant = *s.problem.plant;
+    for (auto [names, box] : {std::pair{plant.stateNames(), &s.problem.state_bounds},
+                              std::pair{plant.inputNames(), &s.problem.input_bounds},
+                              std::pair{plant.paramNames(), &s.problem.param_bounds}}) {
+      const int i = indexOf(names, e.name);
+      if (i < 0) continue;
+      box->lower(i) = e.lower, box->upper(i) = e.upper;
+      return;
+    }
+    throw std::invalid_argument("bounds." + e.name + ": " + s.problem.name + " has no state, input or parameter of that name");
+  }
+  void operator()(const edit::FixParameter& e) const {
+    const int i = indexOf(s.problem.plant->paramNames(), e.name);
+    if (i < 0) throw std::invalid_argument("param." + e.name + ": " + s.problem.name + " has no such design parameter");
+    if (std::isnan(e.value)) throw std::invalid_argument("param." + e.name + ": not a number");
+    s.problem.param_bounds.lower(i) = s.problem.param_bounds.upper(i) = e.value;
+  }
+  void operator()(const edit::BoundaryValue& e) const {
+    const int i = indexOf(s.problem.plant->stateNames(), e.state);
+    const char* which = e.boundary == edit::kInitial ? "initial." : "final.";
+    if (i < 0) throw std::invalid_argument(which + e.state + ": " + s.problem.name + " has no such state");
+    setCondition(e.boundary == edit::kInitial ? s.problem.initial : s.problem.final, i, e);
+  }
+  void operator()(const edit::IpoptOption& e) const {
+    if (e.name.empty()) throw std::invalid_argument("an Ipopt option needs a name");
+    s.options.ipopt.raw.emplace_back(e.name, e.value);
+  }
+};
+
+}  // namespace
+
+void checkBoundaryValues(const TrajectoryProblem& p) {
+  const std::vector<std::string> states = p.plant->stateNames();
+  for (const auto& [which, bc] : {std::pair<const char*, const LinearKnotConstraint*>{"initial", &p.initial},
+                                  {"final", &p.final}})
+    for (int r = 0; r < bc->rows(); ++r)
+      for (int s = 0; s < bc->A.cols(); ++s)
+        if (bc->A(r, s) == 1.0 && bc->A.row(r).cwiseAbs().sum() == 1.0 &&
+            (bc->b(r) < p.state_bounds.lower(s) || bc->b(r) > p.state_bounds.upper(s))) {
+          std::ostringstream m;
+          m << which << "." << states[s] << " = " << bc->b(r) << " lies outside the bounds of " << states[s]
+            << " [" << p.state_bounds.lower(s) << ", " << p.state_bounds.upper(s) << "]";
+          throw std::invalid_argument(m.str());
+        }
+}
+
+void apply(const ProblemEdit& e, SolveSetup& s) {
+  validate(s.problem);  // a malformed problem (a plugin's, without a plant) is refused before it is read
+  CollocationOptions c = collocationOf(s.problem, s.options);
+  std::visit(Applier{s, c}, e);
+  s.options.collocation = c;
+}
+
+void apply(const std::vector<ProblemEdit>& edits, SolveSetup& s) {
+  for (const ProblemEdit& e : edits) apply(e, s);
+  validate(s.problem);
+  checkBoundaryValues(s.problem);
+}
+
+}  // namespace coopt::study

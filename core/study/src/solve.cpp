@@ -1,0 +1,87 @@
+#include "coopt/study/solve.h"
+
+#include <stdexcept>
+
+#include "coopt/collocated_trajectory.h"
+#include "coopt/design_collocation.h"
+#include "coopt/ipopt_solver.h"
+
+namespace coopt::study {
+namespace {
+
+// The drawing at 61 instants equally spaced over [0, t_f], on the collocated trajectory.
+std::vector<DrawingFrame> drawFrames(const Drawing& drawing, const CollocatedTrajectory& c) {
+  constexpr int kFrames = 61;
+  const int nx = c.plant().numStates(), nu = c.plant().numInputs();
+  Eigen::VectorXd x(nx), xdot(nx), u(nu);
+  const double tf = c.knotTime(c.numIntervals());
+  std::vector<DrawingFrame> frames;
+  for (int k = 0; k < kFrames; ++k) {
+    const double t = tf * k / (kFrames - 1);
+    c.evaluate(c.intervalAt(t), t, x, xdot, u);
+    frames.push_back({t, drawing(x, c.nodes().p)});
+  }
+  return frames;
+}
+
+// A guess the model cannot evaluate is the user's error, not the solver's. Ipopt starts
+// from the guess moved into the bounds, so that is the point checked (a design parameter
+// fixed at a value the dynamics divide by shows up here).
+void checkStartIsFinite(DesignCollocation& nlp, const std::string& name, bool warm) {
+  Eigen::VectorXd z0 = nlp.initialPoint(), lo(nlp.numVariables()), hi(nlp.numVariables());
+  nlp.variableBounds(lo, hi);
+  z0 = z0.cwiseMax(lo).cwiseMin(hi);
+  Eigen::VectorXd g0(nlp.numConstraints());
+  if (!z0.allFinite() || !nlp.constraints(z0.data(), g0.data()))
+    throw std::invalid_argument("problem '" + name + "': the dynamics are not finite at the " +
+                                (warm ? "warm start" : "initial guess") + ", first at " +
+                                nlp.firstNonFinite(z0.data()));
+}
+
+// The check of a point against the physics: defects, residual, re-simulation.
+void verify(const TrajectoryProblem& problem, DesignCollocation& nlp, const double* z,
+            const VerificationOptions& options, SolveReport& r) {
+  r.max_defect = nlp.maxDefect(z);
+  const CollocatedTrajectory collocated(problem.plant, r.options.transcription, r.trajectory);
+  r.residual = integratedResidual(collocated);
+  r.verification = verifyOpenLoop(collocated, options);
+  if (problem.drawing) r.frames = drawFrames(problem.drawing, collocated);
+  r.headline_error = r.verification.max_state_error(problem.headline_state);
+  r.verified = r.verification.finite && r.headline_error <= problem.headline_tolerance;
+}
+
+}  // namespace
+
+CollocationOptions collocationOf(const TrajectoryProblem& problem, const SolveOptions& options) {
+  return options.collocation ? *options.collocation : problem.defaults;
+}
+
+SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options) {
+  DesignCollocation nlp(problem, collocationOf(problem, options));
+  if (options.warm_start) nlp.setInitialGuess(*options.warm_start);
+  checkStartIsFinite(nlp, problem.name, options.warm_start.has_value());
+
+  const SolverResult result = IpoptSolver(options.ipopt).solve(nlp);
+  SolveReport r;
+  r.problem = identityOf(problem);
+  r.options = nlp.options();
+  r.solver = result;  // the statistics only
+  if (result.z.size() != nlp.numVariables()) return r;  // Ipopt stopped before iterating
+
+  const double* z = result.z.data();
+  r.trajectory = nlp.trajectory(z);
+  r.param_spread = nlp.paramSpread(z);
+  if (result.converged()) {
+    r.sensitivities = designSensitivities(
+        problem, nlp, z, {result.constraint_multipliers, result.lower_bound_multipliers, result.upper_bound_multipliers});
+  } else {  // say what is infeasible, and where
+    r.violations = largestViolations(nlp, z);
+    r.first_non_finite = nlp.firstNonFinite(z);
+  }
+  // Failed solves are verified too: how far an unconverged point is from the physics is
+  // worth reporting, though it is never kept as a result.
+  if (r.trajectory.x.allFinite() && r.trajectory.u.allFinite()) verify(problem, nlp, z, options.verification, r);
+  return r;
+}
+
+}  // namespace coopt::study

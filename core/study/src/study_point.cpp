@@ -1,0 +1,21 @@
+#include "coopt/study/study_point.h"
+
+namespace coopt::study {
+
+SolveSetup pointSetup(const SolveSetup& study, const StudyPoint& point, const Trajectory* warm_start) {
+  SolveSetup s = study;
+  apply(point.edits, s);
+  if (warm_start) s.options.warm_start = *warm_start;
+  return s;
+}
+
+PointResult pointResult(const StudyPoint& point, const SolveReport& report, int warm_from) {
+  PointResult p;
+  p.index = point.index;
+  p.value = point.value;
+  p.warm_from = warm_from;
+  p.run = summarize(report);
+  return p;
+}
+
+}  // namespace coopt::study
