@@ -5,6 +5,6 @@
 # (bash .ci/fuzz does this; README "Sanitizers and fuzzing").
 foreach(target fuzz_settings fuzz_solution_reader)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE coopt::runner coopt::problems)
+  target_link_libraries(${target} PRIVATE coopt::io coopt::problems)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -9,23 +9,21 @@
 #include <string>
 
 #include "mass_rail/mass_rail.h"
-#include "problem_settings.h"
+#include "coopt/io/settings.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   // Before the first blank line: a config file; after it: --set lines.
   const size_t split = text.find("\n\n");
-  coopt::TrajectoryProblem problem = coopt::mass_rail::makeProblem();
-  coopt::CollocationOptions collocation = problem.defaults;
-  coopt::IpoptOptions ipopt;
+  coopt::study::SolveSetup setup{coopt::mass_rail::makeProblem(), {}};
   try {
-    std::vector<coopt::Setting> settings = coopt::parseConfig(text.substr(0, split), "fuzz.json");
+    std::vector<coopt::io::Setting> settings = coopt::io::parseConfig(text.substr(0, split), "fuzz.json");
     if (split != std::string::npos) {
       std::istringstream lines(text.substr(split + 2));
-      for (std::string line; std::getline(lines, line);) settings.push_back(coopt::parseSetting(line));
+      for (std::string line; std::getline(lines, line);) settings.push_back(coopt::io::parseSetting(line));
     }
-    coopt::applySettings(settings, problem, collocation, ipopt);
-    coopt::validate(problem);  // accepted settings must leave a valid problem
+    coopt::io::applySettings(settings, setup);
+    coopt::validate(setup.problem);  // accepted settings must leave a valid problem
   } catch (const std::invalid_argument&) {
   }
   return 0;

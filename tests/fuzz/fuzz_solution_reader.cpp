@@ -7,7 +7,7 @@
 #include <string>
 
 #include "coopt/design_collocation.h"
-#include "coopt/solution_reader.h"
+#include "coopt/io/solution_reader.h"
 #include "mass_rail/mass_rail.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static coopt::DesignCollocation nlp(problem);
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const coopt::Trajectory warm = coopt::parseSolutionTrajectory(text, "fuzz.json", problem);
+    const coopt::Trajectory warm = coopt::io::parseSolutionTrajectory(text, "fuzz.json", problem);
     nlp.setInitialGuess(warm);
     if (!nlp.initialPoint().allFinite()) __builtin_trap();  // accepted, yet not finite
   } catch (const std::invalid_argument&) {

@@ -1,4 +1,4 @@
-#include "run_outcome.h"
+#include "coopt/io/outcome_file.h"
 
 #include <cmath>
 #include <filesystem>
@@ -9,9 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "outcome_file.h"
 
-namespace coopt {
+namespace coopt::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -22,21 +21,21 @@ fs::path freshDirectory(const std::string& name) {
   return dir;
 }
 
-SolutionRecord record() {
-  SolutionRecord r;
-  r.problem = "bat_perch";
-  r.status = "Solve_Succeeded";
-  r.param_names = {"alpha_fl", "alpha_t", "alpha_m"};  // not alphabetical: the order must survive
+study::SolveReport record() {
+  study::SolveReport r;
+  r.problem.name = "bat_perch";
+  r.solver.status = SolverStatus::kSolveSucceeded;
+  r.problem.param_names = {"alpha_fl", "alpha_t", "alpha_m"};  // not alphabetical: the order must survive
   r.trajectory.t = Eigen::Vector2d(0.0, 0.2658);
   r.trajectory.p = Eigen::Vector3d(0.01, 0.01, 0.03);
-  r.param_bounds.lower = Eigen::Vector3d(0.01, 0.0025, -std::numeric_limits<double>::infinity());
-  r.param_bounds.upper = Eigen::Vector3d(0.04, 0.01, 0.03);
-  r.objective = 0.2658;
-  r.objective_display_unit = "ms";
-  r.objective_display_scale = 1e3;
-  r.param_unit = "g";
-  r.param_display_scale = 1e3;
-  r.iterations = 40;
+  r.problem.param_bounds.lower = Eigen::Vector3d(0.01, 0.0025, -std::numeric_limits<double>::infinity());
+  r.problem.param_bounds.upper = Eigen::Vector3d(0.04, 0.01, 0.03);
+  r.solver.objective = 0.2658;
+  r.problem.objective_display_unit = "ms";
+  r.problem.objective_display_scale = 1e3;
+  r.problem.param_unit = "g";
+  r.problem.param_display_scale = 1e3;
+  r.solver.iterations = 40;
   r.verified = true;
   r.headline_error = 8e-6;
   return r;
@@ -44,35 +43,41 @@ SolutionRecord record() {
 
 TEST(RunOutcome, ReadsBackWhatTheOutcomeFileWrote) {
   const fs::path dir = freshDirectory("roundtrip");
-  writeOutcomeFile(record(), 0, {{"study", "multistart"}, {"start", "3"}}, dir.string());
+  writeOutcomeFile(study::summarize(record()), 0, {{"study", "multistart"}, {"start", "3"}}, dir.string());
   const RunOutcome o = readOutcomeFile(dir.string());
-  EXPECT_EQ(o.problem, "bat_perch");
+  EXPECT_EQ(o.run.problem.name, "bat_perch");
   EXPECT_EQ(o.exit_code, 0);
-  EXPECT_TRUE(o.verified && o.converged());
-  EXPECT_DOUBLE_EQ(o.objective, 0.2658);
-  EXPECT_DOUBLE_EQ(o.final_time, 0.2658);
-  EXPECT_EQ(o.objective_display_unit, "ms");
-  EXPECT_EQ(o.param_names, (std::vector<std::string>{"alpha_fl", "alpha_t", "alpha_m"}));
-  EXPECT_DOUBLE_EQ(o.params(2), 0.03);
-  EXPECT_DOUBLE_EQ(o.param_lower(1), 0.0025);
-  EXPECT_TRUE(std::isinf(o.param_lower(2)) && o.param_lower(2) < 0.0);  // an unbounded side
+  EXPECT_TRUE(o.run.good());
+  EXPECT_EQ(o.run.solver.status, SolverStatus::kSolveSucceeded);
+  EXPECT_EQ(o.run.solver.iterations, 40);
+  EXPECT_DOUBLE_EQ(o.run.solver.objective, 0.2658);
+  EXPECT_DOUBLE_EQ(o.run.final_time, 0.2658);
+  EXPECT_EQ(o.run.problem.objective_display_unit, "ms");
+  EXPECT_EQ(o.run.problem.param_names, (std::vector<std::string>{"alpha_fl", "alpha_t", "alpha_m"}));
+  EXPECT_DOUBLE_EQ(o.run.params(2), 0.03);
+  const Box& b = o.run.problem.param_bounds;
+  EXPECT_DOUBLE_EQ(b.lower(1), 0.0025);
+  EXPECT_TRUE(std::isinf(b.lower(2)) && b.lower(2) < 0.0);  // an unbounded side
   EXPECT_EQ(o.labels.at("start"), "3");
   EXPECT_EQ(o.dir, fs::absolute(dir).lexically_normal().string());
   fs::remove_all(dir);
 }
 
 TEST(RunOutcome, KeepsAFailedRunThatStoppedBeforeItsFirstIterate) {
-  SolutionRecord r = record();
+  study::SolveReport r = record();
   r.trajectory = Trajectory{};  // no point, no design
-  r.objective = std::numeric_limits<double>::quiet_NaN();
+  r.solver.status = SolverStatus::kInvalidNumberDetected;
+  r.solver.objective = std::numeric_limits<double>::quiet_NaN();
   r.verified = false;
   const fs::path dir = freshDirectory("failed");
-  writeOutcomeFile(r, 1, {}, dir.string());
+  writeOutcomeFile(study::summarize(r), 1, {}, dir.string());
   const RunOutcome o = readOutcomeFile(dir.string());
   EXPECT_EQ(o.exit_code, 1);
-  EXPECT_FALSE(o.converged());
-  EXPECT_TRUE(std::isnan(o.objective));
-  EXPECT_TRUE(std::isnan(o.params(0)));
+  EXPECT_FALSE(o.run.solver.converged());
+  EXPECT_EQ(o.run.solver.status, SolverStatus::kInvalidNumberDetected);
+  EXPECT_TRUE(std::isnan(o.run.solver.objective));
+  EXPECT_TRUE(std::isnan(o.run.final_time));
+  EXPECT_TRUE(std::isnan(o.run.params(0)));
   fs::remove_all(dir);
 }
 
@@ -98,4 +103,4 @@ TEST(RunOutcome, NamesTheFileAndTheFieldThatIsWrong) {
 }
 
 }  // namespace
-}  // namespace coopt
+}  // namespace coopt::io

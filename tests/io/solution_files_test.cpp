@@ -1,4 +1,4 @@
-#include "coopt/solution_files.h"
+#include "coopt/io/solution_files.h"
 
 #include <filesystem>
 #include <fstream>
@@ -7,18 +7,21 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-namespace coopt {
+namespace coopt::io {
 namespace {
+
+using study::DrawingFrame;
+using study::SolveReport;
 
 namespace fs = std::filesystem;
 
-SolutionRecord sample() {
-  SolutionRecord r;
-  r.problem = "sample";
-  r.status = "Solve_Succeeded";
-  r.state_names = {"q", "v"};
-  r.input_names = {"u"};
-  r.param_names = {"m"};
+SolveReport sample() {
+  SolveReport r;
+  r.problem.name = "sample";
+  r.solver.status = SolverStatus::kSolveSucceeded;
+  r.problem.state_names = {"q", "v"};
+  r.problem.input_names = {"u"};
+  r.problem.param_names = {"m"};
   r.trajectory.t = Eigen::Vector3d(0.0, 0.5, 1.0);
   r.trajectory.x = Eigen::MatrixXd::Random(3, 2);
   r.trajectory.u = Eigen::MatrixXd::Random(3, 1);
@@ -26,15 +29,17 @@ SolutionRecord sample() {
   r.param_spread = Eigen::VectorXd::Zero(1);
   r.verification.max_state_error = Eigen::Vector2d(1e-6, 2e-6);
   r.verification.final_state_error = Eigen::Vector2d(3e-7, 4e-7);
-  r.headline_state = "q";
+  r.problem.headline_state = "q";
   r.headline_error = 1e-6;
   r.verified = true;
-  r.state_bounds = Box{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0)};
-  r.input_bounds = Box{Eigen::VectorXd::Constant(1, -3.0), Eigen::VectorXd::Constant(1, 3.0)};
-  r.param_bounds = Box{Eigen::VectorXd::Constant(1, 0.1), Eigen::VectorXd::Constant(1, 0.5)};
+  r.problem.state_bounds = Box{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0)};
+  r.problem.input_bounds = Box{Eigen::VectorXd::Constant(1, -3.0), Eigen::VectorXd::Constant(1, 3.0)};
+  r.problem.param_bounds = Box{Eigen::VectorXd::Constant(1, 0.1), Eigen::VectorXd::Constant(1, 0.5)};
   r.verification.sample_t = Eigen::Vector2d(0.0, 1.0);
   r.verification.sample_x = Eigen::MatrixXd::Random(2, 2);
   r.verification.sample_x_collocation = Eigen::MatrixXd::Random(2, 2);
+  r.solver.objective = 1.0;
+  r.problem.reference = {0.9, ReferenceKind::kPublished, 0.05, "a paper"};
   r.frames = {DrawingFrame{0.5, {Body{"cart", {Eigen::Vector2d(0.1, 0.0), Eigen::Vector2d(0.3, 0.2)}, true}}}};
   return r;
 }
@@ -42,7 +47,7 @@ SolutionRecord sample() {
 TEST(SolutionFiles, WritesJsonAndCsvWithoutLeftovers) {
   const fs::path dir = fs::temp_directory_path() / "coopt_solution_files_test";
   fs::remove_all(dir);
-  const SolutionRecord r = sample();
+  const SolveReport r = sample();
   writeSolutionFiles(r, (dir / "nested").string());
   std::ifstream in(dir / "nested" / "solution.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -55,6 +60,8 @@ TEST(SolutionFiles, WritesJsonAndCsvWithoutLeftovers) {
   EXPECT_DOUBLE_EQ(j["params"][0].get<double>(), 0.25);
   EXPECT_EQ(j["state_names"][1], "v");
   EXPECT_DOUBLE_EQ(j["verification"]["headline_error"].get<double>(), 1e-6);
+  EXPECT_EQ(j["reference"]["kind"], "published");
+  EXPECT_NEAR(j["reference"]["error"].get<double>(), 0.1, 1e-12);  // J - reference
   // What the figures need: bounds, the re-simulation's samples, the drawing's frames.
   EXPECT_DOUBLE_EQ(j["bounds"]["state_upper"][1].get<double>(), 2.0);
   EXPECT_DOUBLE_EQ(j["bounds"]["param_lower"][0].get<double>(), 0.1);
@@ -90,4 +97,4 @@ TEST(SolutionFiles, UnwritableDirectoryIsAClearError) {
 }
 
 }  // namespace
-}  // namespace coopt
+}  // namespace coopt::io

@@ -1,4 +1,4 @@
-#include "coopt/solution_reader.h"
+#include "coopt/io/solution_reader.h"
 
 #include <filesystem>
 #include <fstream>
@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "coopt/solution_files.h"
+#include "coopt/io/solution_files.h"
 #include "mass_rail/mass_rail.h"
 
-namespace coopt {
+namespace coopt::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -20,11 +20,11 @@ class SolutionReaderTest : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("coopt_reader_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
     fs::create_directories(dir_);
-    record_.problem = "mass_rail";
-    record_.status = "Solve_Succeeded";
-    record_.state_names = {"q", "v"};
-    record_.input_names = {"force"};
-    record_.param_names = {"mass"};
+    record_.problem.name = "mass_rail";
+    record_.solver.status = SolverStatus::kSolveSucceeded;
+    record_.problem.state_names = {"q", "v"};
+    record_.problem.input_names = {"force"};
+    record_.problem.param_names = {"mass"};
     record_.trajectory = linearGuess(5, 1.4, Eigen::Vector2d::Zero(), Eigen::Vector2d(1.0, 0.0), 1,
                                      Eigen::VectorXd::Constant(1, 0.5));
     record_.trajectory.u.col(0).setLinSpaced(1.0, -1.0);
@@ -43,7 +43,7 @@ class SolutionReaderTest : public ::testing::Test {
     }
   }
   fs::path dir_;
-  SolutionRecord record_;
+  study::SolveReport record_;
 };
 
 TEST_F(SolutionReaderTest, ReadsBackWhatWasWritten) {
@@ -85,4 +85,4 @@ TEST_F(SolutionReaderTest, RefusesDamagedFilesByName) {
 }
 
 }  // namespace
-}  // namespace coopt
+}  // namespace coopt::io

@@ -14,7 +14,7 @@
 #include "coopt/problem_registry.h"
 #include "problems/every_problem.h"
 #include "core/nlp_checks.h"
-#include "solve_pipeline.h"
+#include "study/solve_with.h"
 
 namespace coopt {
 namespace {
@@ -245,9 +245,9 @@ TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) 
 // boundary conditions and passes its own re-simulation check.
 TEST_P(EveryProblem, SolvesFromItsDefaultGuess) {
   const TrajectoryProblem p = problem();
-  const SolveOutcome o = solveProblem(p, p.defaults, IpoptOptions{});
+  const study::SolveReport o = solveWith(p, p.defaults, IpoptOptions{});
   ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
-  const Trajectory& tr = o.record.trajectory;
+  const Trajectory& tr = o.trajectory;
   const Eigen::VectorXd x0 = tr.x.row(0).transpose(), xN = tr.x.row(tr.numKnots() - 1).transpose();
   if (p.initial.rows() > 0) {
     EXPECT_LT((p.initial.A * x0 - p.initial.b).cwiseAbs().maxCoeff(), 1e-6);
@@ -255,7 +255,7 @@ TEST_P(EveryProblem, SolvesFromItsDefaultGuess) {
   if (p.final.rows() > 0) {
     EXPECT_LT((p.final.A * xN - p.final.b).cwiseAbs().maxCoeff(), 1e-6);
   }
-  EXPECT_TRUE(o.record.verified) << o.record.headline_state << " deviates by " << o.record.headline_error;
+  EXPECT_TRUE(o.verified) << o.problem.headline_state << " deviates by " << o.headline_error;
 }
 
 INSTANTIATE_TEST_SUITE_P(Builtin, EveryProblem, ::testing::ValuesIn(problemNames()),

@@ -1,4 +1,4 @@
-#include "convergence_study.h"
+#include "coopt/study/mesh_ladder.h"
 
 #include <cmath>
 
@@ -7,7 +7,7 @@
 #include "brachistochrone/brachistochrone.h"
 #include "mass_rail/mass_rail.h"
 
-namespace coopt {
+namespace coopt::study {
 namespace {
 
 TEST(ObservedOrder, FitsTheFinestPointsAboveTheFloor) {
@@ -86,4 +86,4 @@ TEST(ConvergenceLadder, BrachistochroneTimeConvergesAtTheTheoreticalOrders) {
 }
 
 }  // namespace
-}  // namespace coopt
+}  // namespace coopt::study

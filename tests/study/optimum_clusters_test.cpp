@@ -1,27 +1,28 @@
-#include "optimum_clusters.h"
+#include "coopt/study/optimum_clusters.h"
 
 #include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
-namespace coopt {
+namespace coopt::study {
 namespace {
 
 // A run of a two-parameter problem with bounds [0, 1] and [0, 10].
-RunOutcome run(double objective, double p0, double p1, int exit_code = 0) {
-  RunOutcome r;
-  r.objective = objective;
-  r.exit_code = exit_code;
+// exit_code as the command line's: 0 solved and verified, 3 solved but not verified, 1 failed.
+RunSummary run(double objective, double p0, double p1, int exit_code = 0) {
+  RunSummary r;
+  r.solver.objective = objective;
+  r.solver.status = exit_code == 1 ? SolverStatus::kInfeasibleProblemDetected : SolverStatus::kSolveSucceeded;
   r.verified = exit_code == 0;
   r.params = Eigen::Vector2d(p0, p1);
-  r.param_lower = Eigen::Vector2d(0.0, 0.0);
-  r.param_upper = Eigen::Vector2d(1.0, 10.0);
+  r.problem.param_bounds.lower = Eigen::Vector2d(0.0, 0.0);
+  r.problem.param_bounds.upper = Eigen::Vector2d(1.0, 10.0);
   return r;
 }
 
 TEST(OptimumClusters, GroupsRunsThatAgreeInObjectiveAndDesign) {
-  const std::vector<RunOutcome> runs = {run(0.3027, 0.2, 5.0), run(0.2658, 0.0, 10.0), run(0.26580001, 0.0, 10.0),
+  const std::vector<RunSummary> runs = {run(0.3027, 0.2, 5.0), run(0.2658, 0.0, 10.0), run(0.26580001, 0.0, 10.0),
                                         run(0.2766, 0.5, 1.0), run(0.3027000002, 0.2, 5.0), run(0.2658, 0.0, 10.0, 3)};
   const std::vector<Optimum> optima = clusterOptima(runs);
   ASSERT_EQ(optima.size(), 3u);
@@ -59,11 +60,11 @@ TEST(OptimumClusters, LeavesOutFailedRunsAndNonFiniteObjectives) {
 }
 
 TEST(OptimumClusters, MeasuresAnUnboundedParameterRelativeToItsValue) {
-  RunOutcome a = run(1.0, 0.1, 200.0), b = run(1.0, 0.1, 200.1), c = run(1.0, 0.1, 201.0);
-  for (RunOutcome* r : {&a, &b, &c}) r->param_upper(1) = std::numeric_limits<double>::infinity();
+  RunSummary a = run(1.0, 0.1, 200.0), b = run(1.0, 0.1, 200.1), c = run(1.0, 0.1, 201.0);
+  for (RunSummary* r : {&a, &b, &c}) r->problem.param_bounds.upper(1) = std::numeric_limits<double>::infinity();
   EXPECT_EQ(clusterOptima({a, b}).size(), 1u);  // 0.1 apart: within 1e-3 of 200
   EXPECT_EQ(clusterOptima({a, c}).size(), 2u);  // 1 apart: not
 }
 
 }  // namespace
-}  // namespace coopt
+}  // namespace coopt::study

@@ -1,6 +1,6 @@
 // The Pareto front's pieces without solving: which points are dominated, and the
 // epsilon settings that bound the second objective (checked through the settings parser).
-#include "pareto_front.h"
+#include "coopt/study/pareto_front.h"
 
 #include <functional>
 #include <stdexcept>
@@ -9,18 +9,22 @@
 #include <gtest/gtest.h>
 
 #include "mass_rail/mass_rail.h"
-#include "problem_settings.h"
+#include "coopt/io/settings.h"
 
-namespace coopt {
+namespace coopt::study {
 namespace {
 
 ParetoRow row(double f1, double f2, bool verified = true) {
   ParetoRow r;
-  r.result.objective = f1;
-  r.result.verified = verified;
+  r.result.run.solver.status = SolverStatus::kSolveSucceeded;
+  r.result.run.solver.objective = f1;
+  r.result.run.verified = verified;
   r.f2 = f2;
   return r;
 }
+
+// An edit as the text the command line would give it.
+std::string text(const ProblemEdit& e) { return io::settingText(e); }
 
 std::string refusal(const std::function<void()>& f) {
   try {
@@ -53,30 +57,32 @@ TEST(ParetoFront, UnverifiedRowsAreNeitherOnTheFrontNorDominating) {
   for (const ParetoRow& a : rows)  // the property the CLI test checks on a real front
     for (const ParetoRow& b : rows)
       if (a.onFront() && b.onFront()) {
-        EXPECT_FALSE(b.result.objective <= a.result.objective && b.f2 <= a.f2 &&
-                     (b.result.objective < a.result.objective || b.f2 < a.f2));
+        EXPECT_FALSE(b.result.run.solver.objective <= a.result.run.solver.objective && b.f2 <= a.f2 &&
+                     (b.result.run.solver.objective < a.result.run.solver.objective || b.f2 < a.f2));
       }
 }
 
 TEST(ParetoMeasure, EpsilonSettingsStayWithinTheBounds) {
   TrajectoryProblem p = mass_rail::makeProblem();  // force in [-1, 1] N, mass in [0.5, 2] kg
   const ParetoMeasure peak = parseMeasure(p, "peak:force"), mass = parseMeasure(p, "mass");
-  EXPECT_EQ(epsilonSetting(peak, p, 0.25), "bounds.force=-0.25:0.25");
-  EXPECT_EQ(epsilonSetting(peak, p, 3.0), "bounds.force=-1:1");  // looser than the bounds: the bounds
-  EXPECT_EQ(epsilonSetting(mass, p, 1.5), "bounds.mass=0.5:1.5");
-  EXPECT_EQ(epsilonSetting(mass, p, 0.5), "bounds.mass=0.5:0.5");
-  EXPECT_NE(refusal([&] { epsilonSetting(mass, p, 0.4); }).find("mass <= 0.4"), std::string::npos);
-  EXPECT_NE(refusal([&] { epsilonSetting(peak, p, -0.1); }), "");
+  EXPECT_EQ(text(epsilonEdit(peak, p, 0.25)), "bounds.force=-0.25:0.25");
+  EXPECT_EQ(text(epsilonEdit(peak, p, 3.0)), "bounds.force=-1:1");  // looser than the bounds: the bounds
+  EXPECT_EQ(text(epsilonEdit(mass, p, 1.5)), "bounds.mass=0.5:1.5");
+  EXPECT_EQ(text(epsilonEdit(mass, p, 0.5)), "bounds.mass=0.5:0.5");
+  EXPECT_NE(refusal([&] { epsilonEdit(mass, p, 0.4); }).find("mass <= 0.4"), std::string::npos);
+  EXPECT_NE(refusal([&] { epsilonEdit(peak, p, -0.1); }), "");
 
-  // Each setting is one the settings parser takes, and it does what it says.
-  CollocationOptions c = p.defaults;
-  IpoptOptions ipopt;
-  applySettings({parseSetting(epsilonSetting(peak, p, 0.25)), parseSetting(epsilonSetting(mass, p, 1.5))}, p, c,
-                ipopt);
-  EXPECT_EQ(p.input_bounds.lower(0), -0.25);
-  EXPECT_EQ(p.input_bounds.upper(0), 0.25);
-  EXPECT_EQ(p.param_bounds.lower(0), 0.5);
-  EXPECT_EQ(p.param_bounds.upper(0), 1.5);
+  // Each edit does what it says, and its text is one the settings parser takes back.
+  SolveSetup s{p, {}};
+  apply({epsilonEdit(peak, p, 0.25), epsilonEdit(mass, p, 1.5)}, s);
+  EXPECT_EQ(s.problem.input_bounds.lower(0), -0.25);
+  EXPECT_EQ(s.problem.input_bounds.upper(0), 0.25);
+  EXPECT_EQ(s.problem.param_bounds.lower(0), 0.5);
+  EXPECT_EQ(s.problem.param_bounds.upper(0), 1.5);
+  SolveSetup t{p, {}};
+  io::applySettings({io::parseSetting(text(epsilonEdit(peak, p, 0.25))), io::parseSetting(text(epsilonEdit(mass, p, 1.5)))}, t);
+  EXPECT_EQ(t.problem.input_bounds.upper(0), 0.25);
+  EXPECT_EQ(t.problem.param_bounds.upper(0), 1.5);
 }
 
 TEST(ParetoMeasure, AnUnknownMeasureNamesThoseThatExist) {
@@ -101,13 +107,14 @@ TEST(ParetoFront, PointsStepFromTheOptimumToTheEnd) {
   const TrajectoryProblem p = mass_rail::makeProblem();
   const std::vector<StudyPoint> points = paretoPoints(p, parseMeasure(p, "peak:force"), 1.0, 0.2, 5);
   ASSERT_EQ(points.size(), 5u);
-  EXPECT_TRUE(points[0].settings.empty());  // the unconstrained optimum
+  EXPECT_TRUE(points[0].edits.empty());  // the unconstrained optimum
   EXPECT_EQ(points[0].warm_from, -1);
-  EXPECT_EQ(points[2].settings, (std::vector<std::string>{"bounds.force=-0.59999999999999998:0.59999999999999998"}));
+  ASSERT_EQ(points[2].edits.size(), 1u);
+  EXPECT_EQ(text(points[2].edits[0]), "bounds.force=-0.59999999999999998:0.59999999999999998");
   EXPECT_EQ(points[2].warm_from, 1);
   EXPECT_EQ(points[4].value, 0.2);
   EXPECT_NE(refusal([&] { paretoPoints(p, parseMeasure(p, "mass"), 1.0, 0.5, 1); }), "");
 }
 
 }  // namespace
-}  // namespace coopt
+}  // namespace coopt::study

@@ -1,5 +1,5 @@
 // A sweep's points and its table's finite-difference slope, without solving.
-#include "sweep_plan.h"
+#include "coopt/study/sweep_plan.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,10 +8,18 @@
 #include <gtest/gtest.h>
 
 #include "mass_rail/mass_rail.h"
-#include "study_table.h"
+#include "coopt/io/settings.h"
+#include "coopt/io/study_table.h"
 
-namespace coopt {
+namespace coopt::study {
 namespace {
+
+// A point's edits as the text the command line would give them.
+std::vector<std::string> texts(const StudyPoint& point) {
+  std::vector<std::string> t;
+  for (const ProblemEdit& e : point.edits) t.push_back(io::settingText(e));
+  return t;
+}
 
 std::string refusal(const TrajectoryProblem& p, const SweepSpec& spec) {
   try {
@@ -26,13 +34,13 @@ TEST(SweepPlan, EachModeMovesOneThing) {
   const TrajectoryProblem p = mass_rail::makeProblem();  // mass in [0.5, 2] kg
   std::vector<StudyPoint> fix = sweepPoints(p, {"mass", 0.5, 2.0, 4, SweepMode::kFix});
   ASSERT_EQ(fix.size(), 4u);
-  EXPECT_EQ(fix[1].settings, (std::vector<std::string>{"param.mass=1"}));
+  EXPECT_EQ(texts(fix[1]), (std::vector<std::string>{"param.mass=1"}));
   EXPECT_EQ(fix[3].value, 2.0);
   EXPECT_EQ(fix[0].warm_from, -1);
   EXPECT_EQ(fix[3].warm_from, 2);
-  EXPECT_EQ(sweepPoints(p, {"mass", 0.5, 2.0, 4, SweepMode::kUpper})[1].settings,
+  EXPECT_EQ(texts(sweepPoints(p, {"mass", 0.5, 2.0, 4, SweepMode::kUpper})[1]),
             (std::vector<std::string>{"bounds.mass=0.5:1"}));
-  EXPECT_EQ(sweepPoints(p, {"mass", 0.5, 2.0, 4, SweepMode::kLower})[1].settings,
+  EXPECT_EQ(texts(sweepPoints(p, {"mass", 0.5, 2.0, 4, SweepMode::kLower})[1]),
             (std::vector<std::string>{"bounds.mass=1:2"}));
   EXPECT_EQ(sweepPoints(p, {"mass", 1.0, 1.0, 1, SweepMode::kFix}).size(), 1u);
 }
@@ -71,8 +79,9 @@ TEST(SweepPlan, ReadsTheSweptParametersSensitivity) {
 PointResult point(double value, double objective, bool verified = true) {
   PointResult r;
   r.value = value;
-  r.objective = objective;
-  r.verified = verified;
+  r.run.solver.status = SolverStatus::kSolveSucceeded;
+  r.run.solver.objective = objective;
+  r.run.verified = verified;
   return r;
 }
 
@@ -80,7 +89,7 @@ TEST(StudyTable, SlopesOfTheObjectiveCurve) {
   // J = v^2 at 1, 2, 3, 4, 5 with 4 failed: central where both neighbours are verified,
   // one-sided at the ends of a verified run, none at the failed point.
   const std::vector<double> s =
-      objectiveSlopes({point(1, 1), point(2, 4), point(3, 9), point(4, 0, false), point(5, 25)});
+      io::objectiveSlopes({point(1, 1), point(2, 4), point(3, 9), point(4, 0, false), point(5, 25)});
   EXPECT_DOUBLE_EQ(s[0], 3.0);
   EXPECT_DOUBLE_EQ(s[1], 4.0);
   EXPECT_DOUBLE_EQ(s[2], 5.0);
@@ -89,4 +98,4 @@ TEST(StudyTable, SlopesOfTheObjectiveCurve) {
 }
 
 }  // namespace
-}  // namespace coopt
+}  // namespace coopt::study

@@ -14,24 +14,24 @@
 #include <gtest/gtest.h>
 
 #include "acrobot/acrobot_plant.h"
-#include "solve_pipeline.h"
+#include "study/solve_with.h"
 
 namespace coopt {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-SolveOutcome solveWithLength(double lo, double hi, const Trajectory* warm_start = nullptr) {
+study::SolveReport solveWithLength(double lo, double hi, const Trajectory* warm_start = nullptr) {
   TrajectoryProblem p = acrobot::makeProblem();
   p.param_bounds.lower(0) = lo;
   p.param_bounds.upper(0) = hi;
-  return solveProblem(p, p.defaults, IpoptOptions{}, VerificationOptions{}, warm_start);
+  return solveWith(p, p.defaults, IpoptOptions{}, warm_start);
 }
 
-void expectSwingUp(const SolveOutcome& o) {
+void expectSwingUp(const study::SolveReport& o) {
   ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
-  EXPECT_TRUE(o.record.verified) << "elbow deviation " << o.record.headline_error << " rad";
-  const Trajectory& tr = o.record.trajectory;
+  EXPECT_TRUE(o.verified) << "elbow deviation " << o.headline_error << " rad";
+  const Trajectory& tr = o.trajectory;
   EXPECT_NEAR(tr.duration(), acrobot::kDuration, 1e-12);
   EXPECT_LT(tr.x.row(0).norm(), 1e-8);
   const Eigen::Vector4d upright(kPi, 0.0, 0.0, 0.0);
@@ -77,12 +77,12 @@ TEST(Acrobot, UnforcedPlantConservesEnergy) {
 // The best l2 is interior: the cost is a well in l2 (160.5 at 2.1 m, 153.9 at 2.2 m, 164.2
 // at 2.3 m), a length whose swing suits the 2 s horizon; Spong's 2 m costs 14 % more.
 TEST(Acrobot, FreeLinkLengthIsInteriorAndBeatsTheNominalDesign) {
-  const SolveOutcome nominal = solveWithLength(acrobot::kNominalLink2, acrobot::kNominalLink2);
+  const study::SolveReport nominal = solveWithLength(acrobot::kNominalLink2, acrobot::kNominalLink2);
   expectSwingUp(nominal);
   EXPECT_NEAR(nominal.solver.objective, 174.91006, 2e-3);  // 121 knots: 174.9102
-  const SolveOutcome free = solveWithLength(acrobot::kMinLink2, acrobot::kMaxLink2);
+  const study::SolveReport free = solveWithLength(acrobot::kMinLink2, acrobot::kMaxLink2);
   expectSwingUp(free);
-  const double best = free.record.trajectory.p(0);
+  const double best = free.trajectory.p(0);
   EXPECT_NEAR(best, 2.20356, 1e-3);
   EXPECT_NEAR(free.solver.objective, 153.88661, 2e-3);
   EXPECT_LT(free.solver.objective, nominal.solver.objective - 15.0);
@@ -91,7 +91,7 @@ TEST(Acrobot, FreeLinkLengthIsInteriorAndBeatsTheNominalDesign) {
   // the exact-Hessian Newton path at l2 = 2.18 or 2.22 strays to a point it calls
   // infeasible; L-BFGS happens to converge).
   for (double step : {-0.02, 0.02}) {
-    const SolveOutcome side = solveWithLength(best + step, best + step, &free.record.trajectory);
+    const study::SolveReport side = solveWithLength(best + step, best + step, &free.trajectory);
     ASSERT_EQ(side.solver.status, SolverStatus::kSolveSucceeded) << step;
     EXPECT_GT(side.solver.objective, free.solver.objective + 0.05) << step;
   }

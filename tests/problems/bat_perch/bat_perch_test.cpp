@@ -6,25 +6,25 @@
 
 #include <gtest/gtest.h>
 
-#include "solve_pipeline.h"
+#include "study/solve_with.h"
 
 namespace coopt {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-SolveOutcome solveBat(ParamFormulation formulation, double tolerance = IpoptOptions{}.tolerance) {
+study::SolveReport solveBat(ParamFormulation formulation, double tolerance = IpoptOptions{}.tolerance) {
   const TrajectoryProblem problem = bat_perch::makeProblem();
   CollocationOptions options = problem.defaults;  // 81 knots, equal steps, trapezoid
   options.formulation = formulation;
   IpoptOptions ipopt;
   ipopt.tolerance = tolerance;
-  return solveProblem(problem, options, ipopt);
+  return solveWith(problem, options, ipopt);
 }
 
-void expectThesisOptimum(const SolveOutcome& o) {
+void expectThesisOptimum(const study::SolveReport& o) {
   ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
-  const Trajectory& tr = o.record.trajectory;
+  const Trajectory& tr = o.trajectory;
   ASSERT_EQ(tr.numKnots(), 81);
   EXPECT_NEAR(tr.duration(), 0.266, 0.01 * 0.266);
   const Eigen::Vector3d grams = tr.p * 1e3;
@@ -36,20 +36,20 @@ void expectThesisOptimum(const SolveOutcome& o) {
   EXPECT_NEAR(tr.x(0, 6), 0.0, 1e-6);
   const Eigen::VectorXd xf = tr.x.row(80);
   EXPECT_NEAR(xf(0), -kPi, 1e-6);
-  for (int i : {1, 2, 7, 8}) EXPECT_NEAR(xf(i), 0.0, 1e-6) << o.record.state_names[i];
+  for (int i : {1, 2, 7, 8}) EXPECT_NEAR(xf(i), 0.0, 1e-6) << o.problem.state_names[i];
   // The point returned is the one Ipopt converged to: its defects are at the tolerance,
   // not the 5e-3 rad/s^2 that moving the bang-bang inputs onto their bounds leaves.
-  EXPECT_LT(o.record.max_defect, 1e-6);
+  EXPECT_LT(o.max_defect, 1e-6);
   // The optimal inputs, replayed, track the collocation pitch (thesis fig. 4.5).
-  EXPECT_TRUE(o.record.verification.finite);
-  EXPECT_LT(o.record.headline_error, 1e-4);
-  EXPECT_TRUE(o.record.verified);
+  EXPECT_TRUE(o.verification.finite);
+  EXPECT_LT(o.headline_error, 1e-4);
+  EXPECT_TRUE(o.verified);
 }
 
 TEST(BatPerch, SharedFormulationReachesTheThesisOptimum) {
-  const SolveOutcome o = solveBat(ParamFormulation::kShared);
+  const study::SolveReport o = solveBat(ParamFormulation::kShared);
   expectThesisOptimum(o);
-  EXPECT_NEAR(o.record.trajectory.duration(), 0.2658, 0.0005);
+  EXPECT_NEAR(o.trajectory.duration(), 0.2658, 0.0005);
 }
 
 // With L-BFGS the augmented form is reported to stall in a worse local minimum; here it
@@ -57,11 +57,11 @@ TEST(BatPerch, SharedFormulationReachesTheThesisOptimum) {
 // tol 1e-8 each stops up to 0.1 mg inside its mass bounds (the bounds' multipliers are
 // small in seconds per kilogram), 2e-6 apart in t_f; at 1e-10 they agree to 1e-8.
 TEST(BatPerch, AugmentedFormulationAgreesWithShared) {
-  const SolveOutcome shared = solveBat(ParamFormulation::kShared, 1e-10);
-  const SolveOutcome augmented = solveBat(ParamFormulation::kAugmented, 1e-10);
+  const study::SolveReport shared = solveBat(ParamFormulation::kShared, 1e-10);
+  const study::SolveReport augmented = solveBat(ParamFormulation::kAugmented, 1e-10);
   expectThesisOptimum(augmented);
-  EXPECT_NEAR(augmented.record.trajectory.duration() / shared.record.trajectory.duration(), 1.0, 1e-6);
-  EXPECT_LT(augmented.record.param_spread.maxCoeff(), 1e-9);  // kg: the copies agree
+  EXPECT_NEAR(augmented.trajectory.duration() / shared.trajectory.duration(), 1.0, 1e-6);
+  EXPECT_LT(augmented.param_spread.maxCoeff(), 1e-9);  // kg: the copies agree
 }
 
 TEST(BatPerch, GuessDoesNotUseTheAnswer) {

@@ -10,7 +10,7 @@
 #include "bat_perch/bat_perch.h"
 #include "coopt/design_collocation.h"
 #include "coopt/ipopt_solver.h"
-#include "solve_pipeline.h"
+#include "study/solve_with.h"
 
 namespace coopt {
 namespace {
@@ -35,12 +35,12 @@ double resolve(const TrajectoryProblem& problem, const Trajectory& start) {
 class BatSensitivity : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    base_ = new SolveOutcome(solveProblem(bat_perch::makeProblem(), bat_perch::makeProblem().defaults, IpoptOptions{}));
+    base_ = new study::SolveReport(solveWith(bat_perch::makeProblem(), bat_perch::makeProblem().defaults, IpoptOptions{}));
   }
   static void TearDownTestSuite() { delete base_; }
-  static SolveOutcome* base_;
+  static study::SolveReport* base_;
 };
-SolveOutcome* BatSensitivity::base_ = nullptr;
+study::SolveReport* BatSensitivity::base_ = nullptr;
 
 // d t_f* / d(bound): the bound moved both ways, the bat's alpha staying at it.
 double boundDifference(int j, bool upper, double delta, const Trajectory& start) {
@@ -55,8 +55,8 @@ double boundDifference(int j, bool upper, double delta, const Trajectory& start)
 
 TEST_F(BatSensitivity, MassBoundsMatchReSolvesWithinFivePercent) {
   ASSERT_EQ(base_->solver.status, SolverStatus::kSolveSucceeded);
-  const std::vector<ParameterSensitivity>& s = base_->record.sensitivities;
-  const Trajectory& start = base_->record.trajectory;
+  const std::vector<ParameterSensitivity>& s = base_->sensitivities;
+  const Trajectory& start = base_->trajectory;
   struct Case {
     const char* name;
     int index;
@@ -82,9 +82,9 @@ TEST_F(BatSensitivity, ModelConstantsMatchReSolvesWithinFivePercent) {
   const TrajectoryProblem problem = bat_perch::makeProblem();
   const Eigen::VectorXd c = problem.plant->constantValues();
   const std::vector<std::string> names = problem.plant->constantNames();
-  const double tf = base_->record.trajectory.duration();
+  const double tf = base_->trajectory.duration();
   for (Eigen::Index j = 0; j < c.size(); ++j) {
-    const ParameterSensitivity& r = find(base_->record.sensitivities, names[j]);
+    const ParameterSensitivity& r = find(base_->sensitivities, names[j]);
     EXPECT_EQ(r.kind, "model constant");
     EXPECT_EQ(r.value, c(j));
     const double delta = 0.01 * c(j);
@@ -94,7 +94,7 @@ TEST_F(BatSensitivity, ModelConstantsMatchReSolvesWithinFivePercent) {
       moved(j) += side ? delta : -delta;
       TrajectoryProblem p = problem;
       p.plant = problem.plant->withConstantValues(moved);
-      resolved[side] = resolve(p, base_->record.trajectory);
+      resolved[side] = resolve(p, base_->trajectory);
     }
     const double fd = (resolved[1] - resolved[0]) / (2 * delta);
     // Within 5 %, or, for a constant that hardly matters, within 1e-5 t_f per unit of c
@@ -111,11 +111,11 @@ TEST_F(BatSensitivity, AugmentedFormulationAgreesWithShared) {
   const TrajectoryProblem problem = bat_perch::makeProblem();
   CollocationOptions options = problem.defaults;
   options.formulation = ParamFormulation::kAugmented;
-  const SolveOutcome augmented = solveProblem(problem, options, IpoptOptions{});
+  const study::SolveReport augmented = solveWith(problem, options, IpoptOptions{});
   ASSERT_EQ(augmented.solver.status, SolverStatus::kSolveSucceeded) << augmented.solver.message;
-  ASSERT_EQ(augmented.record.sensitivities.size(), base_->record.sensitivities.size());
-  for (size_t i = 0; i < augmented.record.sensitivities.size(); ++i) {
-    const ParameterSensitivity &a = augmented.record.sensitivities[i], &s = base_->record.sensitivities[i];
+  ASSERT_EQ(augmented.sensitivities.size(), base_->sensitivities.size());
+  for (size_t i = 0; i < augmented.sensitivities.size(); ++i) {
+    const ParameterSensitivity &a = augmented.sensitivities[i], &s = base_->sensitivities[i];
     EXPECT_EQ(a.name, s.name);
     EXPECT_EQ(a.kind, s.kind) << a.name;
     EXPECT_NEAR(a.derivative, s.derivative, 0.01 * std::abs(s.derivative) + 1e-6) << a.name;

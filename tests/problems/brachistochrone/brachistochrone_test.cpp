@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solve_pipeline.h"
+#include "study/solve_with.h"
 
 namespace coopt {
 namespace {
@@ -28,13 +28,13 @@ double cycloidTime(double h) {
   return phi * std::sqrt(r / kGravity);
 }
 
-SolveOutcome solveWithDrop(double lo, double hi, int knots) {
+study::SolveReport solveWithDrop(double lo, double hi, int knots) {
   TrajectoryProblem p = brachistochrone::makeProblem();
   p.param_bounds.lower.setConstant(lo);
   p.param_bounds.upper.setConstant(hi);
   CollocationOptions options = p.defaults;
   options.knots = knots;
-  return solveProblem(p, options, IpoptOptions{});
+  return solveWith(p, options, IpoptOptions{});
 }
 
 // Hermite-Simpson is fourth order and first-order hold holds the cycloid's linear
@@ -52,12 +52,12 @@ bool hasGoodKnots(const Trajectory& tr) {
 // the target and climbs back); h = 1 m ends before it (phi_f = 2.41).
 TEST(Brachistochrone, FixedEndPointsTakeTheCycloidTime) {
   for (double h : {0.3, 1.0}) {
-    const SolveOutcome o = solveWithDrop(h, h, 21);
+    const study::SolveReport o = solveWithDrop(h, h, 21);
     ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << h << ": " << o.solver.message;
-    const Trajectory& tr = o.record.trajectory;
+    const Trajectory& tr = o.trajectory;
     EXPECT_TRUE(hasGoodKnots(tr)) << h;
     EXPECT_NEAR(tr.duration() / cycloidTime(h), 1.0, kTimeTolerance) << h;
-    EXPECT_TRUE(o.record.verified) << h << ": " << o.record.headline_error;
+    EXPECT_TRUE(o.verified) << h << ": " << o.headline_error;
   }
 }
 
@@ -65,11 +65,11 @@ TEST(Brachistochrone, FixedEndPointsTakeTheCycloidTime) {
 // Ipopt's 1e-8 tolerance and rules out anything below third order (8).
 TEST(Brachistochrone, TimeErrorIsFourthOrder) {
   const double exact = cycloidTime(0.3);
-  const SolveOutcome coarse = solveWithDrop(0.3, 0.3, 11), fine = solveWithDrop(0.3, 0.3, 21);
+  const study::SolveReport coarse = solveWithDrop(0.3, 0.3, 11), fine = solveWithDrop(0.3, 0.3, 21);
   ASSERT_EQ(coarse.solver.status, SolverStatus::kSolveSucceeded);
   ASSERT_EQ(fine.solver.status, SolverStatus::kSolveSucceeded);
-  const double e11 = std::abs(coarse.record.trajectory.duration() - exact);
-  const double e21 = std::abs(fine.record.trajectory.duration() - exact);
+  const double e11 = std::abs(coarse.trajectory.duration() - exact);
+  const double e21 = std::abs(fine.trajectory.duration() - exact);
   EXPECT_GT(e11 / e21, 12.0);
   EXPECT_LT(e11 / e21, 20.0);
 }
@@ -91,15 +91,15 @@ TEST(Brachistochrone, FreeDropEndsAtTheCycloidsLowestPoint) {
   ASSERT_GT(brachistochrone::kDropHi - best, 0.1);
 
   const TrajectoryProblem p = brachistochrone::makeProblem();
-  const SolveOutcome o = solveProblem(p, p.defaults, IpoptOptions{});
+  const study::SolveReport o = solveWith(p, p.defaults, IpoptOptions{});
   ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
-  const Trajectory& tr = o.record.trajectory;
+  const Trajectory& tr = o.trajectory;
   ASSERT_EQ(tr.numKnots(), 21);
   EXPECT_TRUE(hasGoodKnots(tr));
   EXPECT_NEAR(tr.p(0), best, 1e-6);
   EXPECT_NEAR(tr.duration() / cycloidTime(best), 1.0, kTimeTolerance);
   EXPECT_NEAR(tr.u(20, 0), 0.0, 1e-4);  // rad: horizontal at x = D
-  EXPECT_TRUE(o.record.verified) << o.record.headline_error;
+  EXPECT_TRUE(o.verified) << o.headline_error;
 }
 
 TEST(Brachistochrone, GuessDoesNotUseTheAnswer) {
@@ -125,9 +125,9 @@ TEST(Brachistochrone, SensitivitiesMatchTheTimeScalingAndAnInteriorDrop) {
   const TrajectoryProblem p = brachistochrone::makeProblem();
   IpoptOptions ipopt;
   ipopt.tolerance = 1e-10;
-  const SolveOutcome o = solveProblem(p, p.defaults, ipopt);
+  const study::SolveReport o = solveWith(p, p.defaults, ipopt);
   ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
-  const std::vector<ParameterSensitivity>& s = o.record.sensitivities;
+  const std::vector<ParameterSensitivity>& s = o.sensitivities;
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].name, "drop");
   EXPECT_EQ(s[0].kind, "interior");
@@ -135,7 +135,7 @@ TEST(Brachistochrone, SensitivitiesMatchTheTimeScalingAndAnInteriorDrop) {
   EXPECT_EQ(s[1].name, "gravity");
   EXPECT_EQ(s[1].kind, "model constant");
   EXPECT_EQ(s[1].unit, "m/s^2");
-  const double tf = o.record.trajectory.duration();
+  const double tf = o.trajectory.duration();
   EXPECT_NEAR(s[1].derivative, -tf / (2 * kGravity), 1e-6 * tf / kGravity);
 }
 

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "cart_pole/cart_pole_plant.h"
-#include "solve_pipeline.h"
+#include "study/solve_with.h"
 
 namespace coopt {
 namespace {
@@ -21,17 +21,17 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kKellyOptimum = 58.80767;  // integral of u^2 [N^2 s] at l = 0.5 m, see above
 
-SolveOutcome solveWithLength(double lo, double hi) {
+study::SolveReport solveWithLength(double lo, double hi) {
   TrajectoryProblem p = cart_pole::makeProblem();
   p.param_bounds.lower(0) = lo;
   p.param_bounds.upper(0) = hi;
-  return solveProblem(p, p.defaults, IpoptOptions{});
+  return solveWith(p, p.defaults, IpoptOptions{});
 }
 
-void expectSolvedAndVerified(const SolveOutcome& o) {
+void expectSolvedAndVerified(const study::SolveReport& o) {
   ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
-  EXPECT_TRUE(o.record.verified) << "pole deviation " << o.record.headline_error << " rad";
-  const Trajectory& tr = o.record.trajectory;
+  EXPECT_TRUE(o.verified) << "pole deviation " << o.headline_error << " rad";
+  const Trajectory& tr = o.trajectory;
   EXPECT_NEAR(tr.duration(), 2.0, 1e-12);
   EXPECT_LT(tr.x.row(0).norm(), 1e-8);
   const Eigen::Vector4d goal(1.0, kPi, 0.0, 0.0);
@@ -40,7 +40,7 @@ void expectSolvedAndVerified(const SolveOutcome& o) {
 }
 
 TEST(CartPole, FixedKellyDesignMatchesTheFineMeshReference) {
-  const SolveOutcome o = solveWithLength(0.5, 0.5);
+  const study::SolveReport o = solveWithLength(0.5, 0.5);
   expectSolvedAndVerified(o);
   EXPECT_NEAR(o.solver.objective, kKellyOptimum, 1e-3);  // 81 knots: 58.80794
 }
@@ -49,13 +49,13 @@ TEST(CartPole, FixedKellyDesignMatchesTheFineMeshReference) {
 // 0.55 m): the tip mass must be lifted by 2 l. So the optimum sits on the lower bound,
 // 0.45 m, with 55.3052 (fine-mesh reference 55.30487).
 TEST(CartPole, FreeLengthLandsOnItsLowerBoundAndLowersTheCost) {
-  const SolveOutcome free = solveWithLength(cart_pole::kMinPoleLength, cart_pole::kMaxPoleLength);
+  const study::SolveReport free = solveWithLength(cart_pole::kMinPoleLength, cart_pole::kMaxPoleLength);
   expectSolvedAndVerified(free);
-  EXPECT_NEAR(free.record.trajectory.p(0), cart_pole::kMinPoleLength, 1e-6);
+  EXPECT_NEAR(free.trajectory.p(0), cart_pole::kMinPoleLength, 1e-6);
   EXPECT_NEAR(free.solver.objective, 55.30487, 1e-3);
   EXPECT_LT(free.solver.objective, kKellyOptimum - 3.0);
   // Just off the bound the cost is higher (55.99 at 0.46 m): the bound is truly active.
-  const SolveOutcome nearby = solveWithLength(0.46, 0.46);
+  const study::SolveReport nearby = solveWithLength(0.46, 0.46);
   ASSERT_EQ(nearby.solver.status, SolverStatus::kSolveSucceeded);
   EXPECT_GT(nearby.solver.objective, free.solver.objective + 0.5);
 }

@@ -6,17 +6,17 @@
 
 #include <gtest/gtest.h>
 
-#include "solve_pipeline.h"
+#include "study/solve_with.h"
 
 namespace coopt {
 namespace {
 
 const double kExact = 2.0 * std::sqrt(mass_rail::kDistance * mass_rail::kMassLo / mass_rail::kMaxForce);
 
-SolveOutcome solveRail(int knots) {
+study::SolveReport solveRail(int knots) {
   CollocationOptions options = mass_rail::makeProblem().defaults;
   options.knots = knots;
-  return solveProblem(mass_rail::makeProblem(), options, IpoptOptions{});
+  return solveWith(mass_rail::makeProblem(), options, IpoptOptions{});
 }
 
 // First-order hold cannot switch the force at once: it ramps from +F_max to -F_max over
@@ -30,28 +30,28 @@ double rampTime(int knots) {
 }
 
 TEST(MassRail, DefaultSolveIsTheLightestCartNearTheBangBangTime) {
-  const SolveOutcome o = solveRail(mass_rail::makeProblem().defaults.knots);
+  const study::SolveReport o = solveRail(mass_rail::makeProblem().defaults.knots);
   ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
-  const Trajectory& tr = o.record.trajectory;
+  const Trajectory& tr = o.trajectory;
   ASSERT_EQ(tr.numKnots(), 21);
   EXPECT_NEAR(tr.p(0), mass_rail::kMassLo, 1e-6);
   EXPECT_GT(tr.duration(), kExact);                      // converges from above
   EXPECT_LT(tr.duration() / kExact - 1.0, 2e-3);         // the ramp bound 4 / (6 N^2) = 1.7e-3
   EXPECT_NEAR(tr.duration(), rampTime(21), 1e-6 * kExact);  // and the ramp itself
-  EXPECT_TRUE(o.record.verified) << o.record.headline_error;
+  EXPECT_TRUE(o.verified) << o.headline_error;
 }
 
 // Doubling the intervals quarters the ramp's excess time (it is second order in h).
 TEST(MassRail, ErrorShrinksFourfoldFrom21To41Knots) {
-  const SolveOutcome coarse = solveRail(21), fine = solveRail(41);
+  const study::SolveReport coarse = solveRail(21), fine = solveRail(41);
   ASSERT_EQ(coarse.solver.status, SolverStatus::kSolveSucceeded);
   ASSERT_EQ(fine.solver.status, SolverStatus::kSolveSucceeded);
-  const double e21 = coarse.record.trajectory.duration() - kExact;
-  const double e41 = fine.record.trajectory.duration() - kExact;
+  const double e21 = coarse.trajectory.duration() - kExact;
+  const double e41 = fine.trajectory.duration() - kExact;
   EXPECT_GT(e41, 0.0);
   EXPECT_LT(e41, e21);
   EXPECT_NEAR(e21 / e41, (rampTime(21) - kExact) / (rampTime(41) - kExact), 0.05);  // ~4.0
-  EXPECT_NEAR(fine.record.trajectory.p(0), mass_rail::kMassLo, 1e-6);
+  EXPECT_NEAR(fine.trajectory.p(0), mass_rail::kMassLo, 1e-6);
 }
 
 TEST(MassRail, GuessDoesNotUseTheAnswer) {
@@ -72,10 +72,10 @@ namespace {
 // the bound multiplier the sensitivity report gives, against the closed form.
 TEST(MassRail, LowerMassBoundIsWorthHalfTheTimePerMass) {
   const TrajectoryProblem p = mass_rail::makeProblem();
-  const SolveOutcome o = solveProblem(p, p.defaults, IpoptOptions{});
+  const study::SolveReport o = solveWith(p, p.defaults, IpoptOptions{});
   ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
-  ASSERT_EQ(o.record.sensitivities.size(), 1u);
-  const ParameterSensitivity& s = o.record.sensitivities[0];
+  ASSERT_EQ(o.sensitivities.size(), 1u);
+  const ParameterSensitivity& s = o.sensitivities[0];
   EXPECT_EQ(s.kind, "lower bound");
   EXPECT_NEAR(s.derivative, kExact / (2 * mass_rail::kMassLo), 1e-3 * kExact / mass_rail::kMassLo);
 }
