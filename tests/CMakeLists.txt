@@ -46,6 +46,12 @@ add_test(NAME cli.plugins COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plugins -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/plugin_test.cmake)
 set_tests_properties(cli.plugins PROPERTIES TIMEOUT 900)
 
+# The C++ API from an out-of-tree program built against an installed copy of this build.
+add_test(NAME examples.solve_program COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+         -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/solve_program
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/solve_program -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/solve_program_test.cmake)
+set_tests_properties(examples.solve_program PROPERTIES TIMEOUT 900)
+
 # Figures, animation and report for every problem, and the report in headless Chromium.
 find_program(COOPT_CHROMIUM NAMES chromium chromium-browser)
 if(NOT COOPT_CHROMIUM)
