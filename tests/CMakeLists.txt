@@ -37,7 +37,7 @@ set_tests_properties(cli.failures PROPERTIES TIMEOUT 900)
 # a library claiming another coopt version is refused.
 add_library(coopt_wrong_version_plugin MODULE apps/wrong_version_plugin.cpp)
 target_link_libraries(coopt_wrong_version_plugin PRIVATE coopt::core)
-add_library(coopt_malformed_plugin MODULE apps/malformed_plugin.cpp)
+add_library(coopt_malformed_plugin MODULE apps/malformed_plugin.cpp apps/malformed_plugin_second.cpp)
 target_link_libraries(coopt_malformed_plugin PRIVATE coopt::core)
 add_test(NAME cli.plugins COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
          -DMALFORMED=$<TARGET_FILE:coopt_malformed_plugin>

@@ -16,4 +16,6 @@ void registerBroken(coopt::ProblemRegistry& registry) {
 
 }  // namespace
 
-COOPT_PLUGIN(registerBroken)
+void registerAlsoBroken(coopt::ProblemRegistry& registry);  // malformed_plugin_second.cpp
+
+COOPT_PLUGIN(registerBroken, registerAlsoBroken)

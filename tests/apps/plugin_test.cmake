@@ -47,6 +47,7 @@ expect_in("${err}" "0.0.0-elsewhere")
 # A plugin whose problem is malformed: a message naming what is wrong, never a crash.
 run(2 ${COOPT} list --plugin ${MALFORMED})
 expect_in("${err}" "problem 'broken': no plant")
+expect_in("${err}" "problem 'also_broken': no plant")  # the second file's, through the same COOPT_PLUGIN
 expect_in("${out}" "bat_perch")
 run(2 ${COOPT} describe broken --plugin ${MALFORMED})
 expect_in("${err}" "no plant")

@@ -50,6 +50,11 @@ TEST(BatPerch, SharedFormulationReachesTheThesisOptimum) {
   const study::SolveReport o = solveBat(ParamFormulation::kShared);
   expectThesisOptimum(o);
   EXPECT_NEAR(o.trajectory.duration(), 0.2658, 0.0005);
+  // The thesis' 266 ms is rounded to the millisecond: the problem says so, and the error
+  // against it lies within that rounding.
+  EXPECT_EQ(o.problem.reference.kind, ReferenceKind::kPublished);
+  EXPECT_LE(std::abs(study::referenceError(o)), o.problem.reference.uncertainty);
+  EXPECT_NEAR(study::referenceError(o), o.solver.objective - 0.266, 1e-15);
 }
 
 // With L-BFGS the augmented form is reported to stall in a worse local minimum; here it
