@@ -5,9 +5,8 @@
 #include <iostream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
 #include "coopt/io/atomic_file.h"
+#include "coopt/io/multistart_file.h"
 #include "plot_runner.h"
 
 namespace coopt {
@@ -18,26 +17,11 @@ using study::ClusterTolerance;
 using study::Optimum;
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
 
 std::string format(const char* fmt, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
-}
-
-struct StatusCounts {
-  int solved = 0, failed = 0, unverified = 0;
-};
-
-StatusCounts countStatuses(const std::vector<RunOutcome>& starts) {
-  StatusCounts c;
-  for (const RunOutcome& s : starts) {
-    if (s.exit_code == 0) ++c.solved;
-    else if (s.exit_code == 3) ++c.unverified;
-    else ++c.failed;
-  }
-  return c;
 }
 
 std::string designText(const Eigen::VectorXd& p, double scale) {
@@ -47,7 +31,7 @@ std::string designText(const Eigen::VectorXd& p, double scale) {
 }
 
 void printTable(std::ostream& out, const std::vector<RunOutcome>& starts, const std::vector<Optimum>& optima,
-                const StatusCounts& c, int missing) {
+                const io::StartCounts& c, int missing) {
   const study::ProblemIdentity& first = starts.front().run.problem;
   out << "multi-start   " << first.name << ": " << starts.size() + missing << " starts, " << c.solved
       << " solved, " << c.failed << " failed, " << c.unverified << " unverified";
@@ -69,50 +53,6 @@ void printTable(std::ostream& out, const std::vector<RunOutcome>& starts, const 
   }
 }
 
-Json toJson(const std::vector<RunOutcome>& starts, const std::vector<Optimum>& optima, const StatusCounts& c,
-            int missing, const ClusterTolerance& tol, int best) {
-  const study::ProblemIdentity& first = starts.front().run.problem;
-  std::vector<int> optimum_of(starts.size(), -1);
-  Json list = Json::array();
-  for (size_t k = 0; k < optima.size(); ++k) {
-    Json members = Json::array();
-    for (const int i : optima[k].members) {
-      optimum_of[i] = static_cast<int>(k);
-      members.push_back(i);
-    }
-    const Eigen::VectorXd& p = optima[k].params;
-    list.push_back({{"objective", optima[k].objective},
-                    {"params", std::vector<double>(p.data(), p.data() + p.size())},
-                    {"starts", members},
-                    {"verified", optima[k].verified},
-                    {"best_verified_start", optima[k].best_verified >= 0 ? Json(optima[k].best_verified) : Json()}});
-  }
-  Json runs = Json::array();
-  for (size_t i = 0; i < starts.size(); ++i) {
-    const RunOutcome& s = starts[i];
-    const study::RunSummary& r = s.run;
-    runs.push_back({{"dir", s.dir}, {"labels", Json(s.labels)}, {"status", statusName(r.solver.status)},
-                    {"exit_code", s.exit_code}, {"verified", r.verified}, {"objective", r.solver.objective},
-                    {"final_time", r.final_time}, {"iterations", r.solver.iterations}, {"wall_time", r.solver.wall_time},
-                    {"params", std::vector<double>(r.params.data(), r.params.data() + r.params.size())},
-                    {"optimum", optimum_of[i] >= 0 ? Json(optimum_of[i]) : Json()}});
-  }
-  Json j;
-  j["study"] = "multistart";
-  j["problem"] = first.name;
-  j["objective_display_unit"] = first.objective_display_unit;
-  j["objective_display_scale"] = first.objective_display_scale;
-  j["param_names"] = first.param_names;
-  j["param_unit"] = first.param_unit;
-  j["param_display_scale"] = first.param_display_scale;
-  j["tolerance"] = {{"objective", tol.objective}, {"design", tol.design}};
-  j["status_counts"] = {{"solved", c.solved}, {"failed", c.failed}, {"unverified", c.unverified}, {"without_outcome", missing}};
-  j["best_start"] = best >= 0 ? Json(best) : Json();
-  j["optima"] = list;
-  j["starts"] = runs;
-  return j;
-}
-
 }  // namespace
 
 int reportMultistart(const std::vector<RunOutcome>& starts, int missing, const std::string& out, std::ostream& table,
@@ -121,7 +61,7 @@ int reportMultistart(const std::vector<RunOutcome>& starts, int missing, const s
   std::vector<study::RunSummary> runs;
   for (const RunOutcome& s : starts) runs.push_back(s.run);
   const std::vector<Optimum> optima = study::clusterOptima(runs, tolerance);
-  const StatusCounts counts = countStatuses(starts);
+  const io::StartCounts counts = io::countStarts(starts);
   int best = -1;
   for (const Optimum& o : optima)
     if (o.best_verified >= 0) {
@@ -132,8 +72,8 @@ int reportMultistart(const std::vector<RunOutcome>& starts, int missing, const s
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw std::runtime_error("cannot create output directory " + out + ": " + ec.message());
-  io::writeFileAtomically((fs::path(out) / "multistart.json").string(),
-                          toJson(starts, optima, counts, missing, tolerance, best).dump(2) + "\n");
+  io::writeMultistartFile((fs::path(out) / "multistart.json").string(), starts, optima, counts, missing, tolerance,
+                          best);
   table << "wrote         " << out << "/multistart.json\n";
   if (best < 0) {
     std::cerr << "coopt: no start was solved and verified; " << out << "/solution.json left unchanged\n";

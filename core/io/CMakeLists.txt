@@ -4,6 +4,7 @@
 add_library(coopt_io SHARED
   src/atomic_file.cpp
   src/job_list.cpp
+  src/multistart_file.cpp
   src/outcome_file.cpp
   src/outcome_reader.cpp
   src/settings.cpp
