@@ -20,6 +20,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(cmake/CooptLibrary.cmake)
 
 add_library(coopt_warnings INTERFACE)
 target_compile_options(coopt_warnings INTERFACE -Wall -Wextra -Wpedantic)

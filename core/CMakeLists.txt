@@ -2,8 +2,8 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/coopt/version.h 
 
 # coopt::core: plants, problems, transcriptions, the NLP, verification, error estimates and
 # sensitivities; no files, no JSON, no printing (coopt::study and coopt::io, in study/ and
-# io/ here, build on it). Shared, so that the coopt program and the problem plugins it loads share one copy.
-add_library(coopt_core SHARED
+# io/ here, build on it).
+coopt_add_library(coopt_core core SOURCES
   src/augmented_plant.cpp
   src/augmented_problem.cpp
   src/collocated_trajectory.cpp
@@ -24,20 +24,10 @@ add_library(coopt_core SHARED
   src/trajectory.cpp
   src/trajectory_problem.cpp
   src/typical_magnitude.cpp)
-add_library(coopt::core ALIAS coopt_core)
-set_target_properties(coopt_core PROPERTIES OUTPUT_NAME coopt_core EXPORT_NAME core
-                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_include_directories(coopt_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(coopt_core PUBLIC cxx_std_17)
+# version.h is generated into the build tree, and installed beside the headers.
+target_include_directories(coopt_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_link_libraries(coopt_core
   PUBLIC Eigen3::Eigen Ceres::ceres
-  PRIVATE Boost::headers ${CMAKE_DL_LIBS} coopt_warnings)
+  PRIVATE Boost::headers ${CMAKE_DL_LIBS})
 
-install(TARGETS coopt_core EXPORT cooptTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/coopt ${CMAKE_CURRENT_BINARY_DIR}/include/coopt
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/coopt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
