@@ -12,7 +12,10 @@ add_library(coopt_example_pendulum MODULE ${PROJECT_SOURCE_DIR}/examples/pendulu
 target_link_libraries(coopt_example_pendulum PRIVATE coopt::core coopt_warnings)
 add_dependencies(coopt_tests coopt_example_pendulum)
 target_compile_definitions(coopt_tests PRIVATE COOPT_EXAMPLE_PLUGIN="$<TARGET_FILE:coopt_example_pendulum>")
-gtest_discover_tests(coopt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# Labels: unit (the GoogleTest cases), cli (the command line end to end), example (the
+# out-of-tree programs against an installed copy), figures (the Python plots and Chromium).
+# `ctest -L unit` runs a subset.
+gtest_discover_tests(coopt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS unit)
 
 # The command line, end to end: exit codes and files.
 add_test(NAME cli.runs COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
@@ -66,3 +69,7 @@ set_tests_properties(cli.plot PROPERTIES TIMEOUT 900)
 add_test(NAME cli.multistart COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt> -DPARALLEL=${COOPT_PARALLEL}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/multistart -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/multistart_test.cmake)
 set_tests_properties(cli.multistart PROPERTIES TIMEOUT 900)
+
+set_tests_properties(cli.runs cli.studies cli.failures cli.plugins cli.multistart PROPERTIES LABELS cli)
+set_tests_properties(examples.solve_program PROPERTIES LABELS example)
+set_tests_properties(cli.plot PROPERTIES LABELS "cli;figures")
