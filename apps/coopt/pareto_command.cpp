@@ -6,8 +6,7 @@
 #include "coopt/io/job_list.h"
 #include "coopt/io/outcome_file.h"
 #include "coopt/io/study_table.h"
-#include "coopt/study/continuation.h"
-#include "coopt/study/pareto_front.h"
+#include "coopt/study/pareto.h"
 #include "exit_code.h"
 #include "job_hint.h"
 #include "plot_runner.h"
@@ -62,23 +61,21 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
   auto describe = [&](const StudyPoint& p) { return measure.name + " <= " + number(p.value) + unit; };
 
   // Point 0, the unconstrained optimum, says where the front starts.
-  const StudyPoint anchor{0, PointResult::kNaN, {}, -1};
-  study::SolveReport first;
+  study::ParetoAnchor anchor;
   try {
-    first = study::solve(setup);
-    if (first.solver.status == SolverStatus::kInvalidOption) throw std::invalid_argument(first.solver.message);
+    anchor = study::solveParetoAnchor(setup, measure);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  ParetoRow anchor_row{study::pointResult(anchor, first, -1)};
-  if (!anchor_row.result.verified()) {
+  const study::SolveReport& first = anchor.report;
+  if (!anchor.row.result.verified()) {
     std::cerr << "coopt: the unconstrained optimum (" << statusName(first.solver.status) << ", "
-              << (anchor_row.result.converged() ? "not verified" : "not converged")
+              << (anchor.row.result.converged() ? "not verified" : "not converged")
               << ") gives no front; nothing written\n";
-    return anchor_row.result.converged() ? kVerificationFailed : kSolverFailed;
+    return anchor.row.result.converged() ? kVerificationFailed : kSolverFailed;
   }
-  const double start = study::measureValue(measure, first.trajectory);
+  const double start = anchor.start;
   const double end = spec.to ? *spec.to : study::defaultFrontEnd(measure, problem, start);
   std::vector<StudyPoint> points;
   try {
@@ -92,11 +89,9 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  anchor_row.result.value = start;
-  anchor_row.f2 = start;
   std::cout << "pareto " << problem.name << ": " << problem.objective_name << " against " << measure.name << " from "
             << number(start) << unit << " down to " << number(end) << unit << " in " << points.size() << " points\n";
-  std::cout << pointLine(anchor_row.result, measure.name + " free") << std::endl;
+  std::cout << pointLine(anchor.row.result, measure.name + " free") << std::endl;
 
   if (!spec.emit_jobs.empty()) {
     // Point 0 is solved here (the epsilons need its F2); its files and outcome go where the
@@ -114,23 +109,17 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
     printHowToRunJobs(std::cout, spec.emit_jobs, points.size() - 1, study.out);
     return kSolved;
   }
-  std::vector<ParetoRow> rows{anchor_row};
-  std::vector<PointResult> results;
+  std::vector<ParetoRow> rows;
   try {
     writePointFiles(first, pointDirectory(study.out, 0));
-    PointPrinter printer(study.out, describe, [&](const StudyPoint&, const study::SolveReport& report, PointResult&) {
-      rows.push_back({});
-      if (report.hasIterate()) rows.back().f2 = study::measureValue(measure, report.trajectory);
-    });
-    results = study::solveInSequence(setup, std::vector<StudyPoint>(points.begin() + 1, points.end()), &first.trajectory,
-                                     0, printer);
+    PointPrinter printer(study.out, describe);
+    rows = study::solveParetoFront(setup, measure, anchor, points, printer);
   } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  for (size_t i = 0; i < results.size(); ++i) rows[i + 1].result = results[i];
-  study::markDominated(rows);
-  results.insert(results.begin(), anchor_row.result);
+  std::vector<PointResult> results;
+  for (const ParetoRow& r : rows) results.push_back(r.result);
   try {
     io::writeParetoTable(study.out + "/pareto.csv", first.problem, measure, rows);
   } catch (const std::runtime_error& e) {

@@ -46,14 +46,12 @@ std::string pointLine(const study::PointResult& r, const std::string& what) {
 }
 
 void PointPrinter::solved(const study::StudyPoint& point, const study::SolveReport& report, study::PointResult& result) {
-  if (more_) more_(point, report, result);
   std::cout << pointLine(result, describe_(point)) << std::endl;
   if (result.converged() || report.hasIterate()) writePointFiles(report, pointDirectory(directory_, point.index));
 }
 
 void PointPrinter::refused(const study::StudyPoint& point, const std::string& why, study::PointResult& result) {
   std::cerr << "coopt: point " << point.index << ": " << why << "\n";
-  if (more_) more_(point, study::SolveReport{}, result);
   std::cout << pointLine(result, describe_(point)) << std::endl;
 }
 

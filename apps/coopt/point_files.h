@@ -27,19 +27,17 @@ void writePointFiles(const study::SolveReport& report, const std::string& point_
 std::string pointLine(const study::PointResult& result, const std::string& what);
 
 /// The continuation observer of `coopt sweep` and `coopt pareto`: a line per point on
-/// stdout, the point's files in DIR/points/NNN, and `more` for the study's own columns.
+/// stdout, and the point's files in DIR/points/NNN.
 class PointPrinter : public study::ContinuationObserver {
  public:
-  using More = std::function<void(const study::StudyPoint&, const study::SolveReport&, study::PointResult&)>;
-  PointPrinter(std::string directory, std::function<std::string(const study::StudyPoint&)> describe, More more = {})
-      : directory_(std::move(directory)), describe_(std::move(describe)), more_(std::move(more)) {}
+  PointPrinter(std::string directory, std::function<std::string(const study::StudyPoint&)> describe)
+      : directory_(std::move(directory)), describe_(std::move(describe)) {}
   void solved(const study::StudyPoint& point, const study::SolveReport& report, study::PointResult& result) override;
   void refused(const study::StudyPoint& point, const std::string& why, study::PointResult& result) override;
 
  private:
   std::string directory_;
   std::function<std::string(const study::StudyPoint&)> describe_;
-  More more_;
 };
 
 }  // namespace coopt

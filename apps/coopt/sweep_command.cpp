@@ -6,7 +6,7 @@
 
 #include "coopt/io/job_list.h"
 #include "coopt/io/study_table.h"
-#include "coopt/study/continuation.h"
+#include "coopt/study/sweep.h"
 #include "exit_code.h"
 #include "job_hint.h"
 #include "plot_runner.h"
@@ -56,30 +56,19 @@ int runSweep(const ProblemRegistry& registry, const SolveArgs& study, const Swee
   std::cout << "sweep " << problem.name << ": " << spec.param << " (" << study::toString(spec.mode) << ") from "
             << display(spec.from, problem) << " to " << display(spec.to, problem) << " in " << points.size()
             << " points\n";
-  std::vector<PointResult> results;
+  study::SweepResult swept;
   try {
-    PointPrinter printer(
-        study.out, [&](const StudyPoint& point) { return spec.param + " = " + display(point.value, problem); },
-        [&](const StudyPoint&, const study::SolveReport& report, PointResult& r) {
-          if (r.converged()) r.sensitivity = study::sweptSensitivity(spec, report.sensitivities);
-        });
-    results = study::solveInSequence(setup, points, nullptr, -1, printer);
+    PointPrinter printer(study.out, [&](const StudyPoint& point) { return spec.param + " = " + display(point.value, problem); });
+    swept = study::sweep(setup, spec, printer);
   } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  // Each earlier point's solution is feasible for a later, looser point, so a later
-  // optimum worse than the best before it is a worse local optimum, not the design's cost:
-  // say so (the table keeps what the solver found).
-  const PointResult* best = nullptr;
-  for (size_t i = 0; study::eachPointLooser(spec) && i < results.size(); ++i) {
-    const PointResult& now = results[i];
-    if (!now.verified()) continue;
-    if (best && now.run.solver.objective > best->run.solver.objective + 1e-6 * std::abs(best->run.solver.objective))
-      std::cerr << "coopt: point " << now.index << " (" << display(now.value, problem) << ") is worse than point "
-                << best->index << " though its bound is looser: a worse local optimum\n";
-    if (!best || now.run.solver.objective < best->run.solver.objective) best = &now;
-  }
+  const std::vector<PointResult>& results = swept.results;
+  // The table keeps what the solver found; a worse optimum at a looser bound is said here.
+  for (const study::WorseLocalOptimum& w : swept.worse)
+    std::cerr << "coopt: point " << w.point << " (" << display(swept.points[w.point].value, problem)
+              << ") is worse than point " << w.better << " though its bound is looser: a worse local optimum\n";
   try {
     io::writeSweepTable(study.out + "/sweep.csv", study::identityOf(problem), spec, results);
   } catch (const std::runtime_error& e) {

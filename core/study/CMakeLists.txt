@@ -6,11 +6,13 @@ coopt_add_library(coopt_study study SOURCES
   src/mesh_ladder.cpp
   src/multistart.cpp
   src/optimum_clusters.cpp
+  src/pareto.cpp
   src/pareto_front.cpp
   src/pareto_measure.cpp
   src/problem_edit.cpp
   src/solve.cpp
   src/solve_report.cpp
   src/study_point.cpp
+  src/sweep.cpp
   src/sweep_plan.cpp)
 target_link_libraries(coopt_study PUBLIC coopt::core coopt::ipopt)

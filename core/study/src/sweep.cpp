@@ -1,0 +1,51 @@
+#include "coopt/study/sweep.h"
+
+#include <cmath>
+
+namespace coopt::study {
+namespace {
+
+// Sets each converged point's sensitivity before the caller's observer sees it.
+class SensitivityFiller : public ContinuationObserver {
+ public:
+  SensitivityFiller(const SweepSpec& spec, ContinuationObserver& next) : spec_(spec), next_(next) {}
+  void solved(const StudyPoint& point, const SolveReport& report, PointResult& result) override {
+    if (result.converged()) result.sensitivity = sweptSensitivity(spec_, report.sensitivities);
+    next_.solved(point, report, result);
+  }
+  void refused(const StudyPoint& point, const std::string& why, PointResult& result) override {
+    next_.refused(point, why, result);
+  }
+
+ private:
+  const SweepSpec& spec_;
+  ContinuationObserver& next_;
+};
+
+}  // namespace
+
+std::vector<WorseLocalOptimum> worseLocalOptima(const SweepSpec& spec, const std::vector<PointResult>& results) {
+  std::vector<WorseLocalOptimum> worse;
+  if (!eachPointLooser(spec)) return worse;
+  const PointResult* best = nullptr;
+  for (const PointResult& now : results) {
+    if (!now.verified()) continue;
+    const double j = now.run.solver.objective;
+    if (best && j > best->run.solver.objective + 1e-6 * std::abs(best->run.solver.objective))
+      worse.push_back({now.index, best->index});
+    if (!best || j < best->run.solver.objective) best = &now;
+  }
+  return worse;
+}
+
+SweepResult sweep(const SolveSetup& setup, const SweepSpec& spec, ContinuationObserver& observer) {
+  SweepResult s;
+  s.points = sweepPoints(setup.problem, spec);
+  checkPoints(setup, s.points);
+  SensitivityFiller filler(spec, observer);
+  s.results = solveInSequence(setup, s.points, nullptr, -1, filler);
+  s.worse = worseLocalOptima(spec, s.results);
+  return s;
+}
+
+}  // namespace coopt::study
