@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "block_rotation.h"
+
 namespace coopt {
 
 AugmentedPlant::AugmentedPlant(std::shared_ptr<const Plant> base)
@@ -10,11 +12,6 @@ AugmentedPlant::AugmentedPlant(std::shared_ptr<const Plant> base)
       nu_(base_ ? base_->numInputs() : 0),
       np_(base_ ? base_->numParams() : 0) {
   if (!base_) throw std::invalid_argument("AugmentedPlant: no base plant");
-  base_jacobian_.setZero(nx_, nx_ + nu_ + np_);
-  base_hessian_.setZero(nx_ + nu_ + np_, nx_ + nu_ + np_);
-  for (int i = 0; i < nx_; ++i) column_of_.push_back(i);
-  for (int i = 0; i < nu_; ++i) column_of_.push_back(nx_ + np_ + i);
-  for (int i = 0; i < np_; ++i) column_of_.push_back(nx_ + i);
 }
 
 std::vector<std::string> AugmentedPlant::stateNames() const {
@@ -31,22 +28,23 @@ void AugmentedPlant::dynamics(const double* y, const double* u, const double*,
 
 void AugmentedPlant::dynamicsJacobian(const double* y, const double* u, const double*,
                                       double* ydot, Eigen::Ref<Eigen::MatrixXd> jacobian) const {
-  // The base Jacobian's columns [x | u | alpha] become [x alpha | u] of the augmented one.
-  base_->dynamicsJacobian(y, u, y + nx_, ydot, base_jacobian_);
+  // The base Jacobian's columns [x | u | alpha] become [x alpha | u] of the augmented one;
+  // the alpha rows are zero.
+  auto top = jacobian.topRows(nx_);
+  base_->dynamicsJacobian(y, u, y + nx_, ydot, top);
   for (int i = 0; i < np_; ++i) ydot[nx_ + i] = 0.0;
-  jacobian.setZero();
-  jacobian.topLeftCorner(nx_, nx_) = base_jacobian_.leftCols(nx_);
-  jacobian.block(0, nx_, nx_, np_) = base_jacobian_.rightCols(np_);
-  jacobian.block(0, nx_ + np_, nx_, nu_) = base_jacobian_.middleCols(nx_, nu_);
+  detail::rotateColumns(top, nx_, nx_ + nu_, nx_ + nu_ + np_);
+  jacobian.bottomRows(np_).setZero();
 }
 
 void AugmentedPlant::dynamicsHessian(const double* y, const double* u, const double*,
                                      const double* weights,
                                      Eigen::Ref<Eigen::MatrixXd> hessian) const {
-  base_->dynamicsHessian(y, u, y + nx_, weights, base_hessian_);
+  // The same permutation of [x | u | alpha] to [x alpha | u], on rows and columns.
+  base_->dynamicsHessian(y, u, y + nx_, weights, hessian);
   const int n = nx_ + nu_ + np_;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) hessian(column_of_[i], column_of_[j]) = base_hessian_(i, j);
+  detail::rotateColumns(hessian, nx_, nx_ + nu_, n);
+  detail::rotateRows(hessian, nx_, nx_ + nu_, n);
 }
 
 }  // namespace coopt

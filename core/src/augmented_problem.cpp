@@ -1,6 +1,9 @@
 #include "coopt/augmented_problem.h"
 
+#include <utility>
+
 #include "coopt/augmented_plant.h"
+#include "block_rotation.h"
 
 namespace coopt {
 namespace {
@@ -8,36 +11,31 @@ namespace {
 // Costs of x seen as costs of y = [x; alpha]: alpha's gradient and Hessian entries are zero.
 class PaddedRunningCost final : public RunningCost {
  public:
-  PaddedRunningCost(std::shared_ptr<const RunningCost> base, int extra)
-      : base_(std::move(base)), extra_(extra), grad_(base_->numStates() + base_->numInputs()),
-        hess_(grad_.size(), grad_.size()) {}
+  PaddedRunningCost(std::shared_ptr<const RunningCost> base, int extra) : base_(std::move(base)), extra_(extra) {}
   int numStates() const override { return base_->numStates() + extra_; }
   int numInputs() const override { return base_->numInputs(); }
   double value(const double* y, const double* u) const override { return base_->value(y, u); }
   double gradient(const double* y, const double* u, Eigen::Ref<Eigen::VectorXd> grad) const override {
+    // The base's [x | u] written in place, then u moved past alpha's zeros: no workspace,
+    // so one cost may be evaluated from several threads at once.
     const int nx = base_->numStates(), nu = base_->numInputs();
-    const double l = base_->gradient(y, u, grad_);
-    grad.head(nx) = grad_.head(nx);
-    grad.segment(nx, extra_).setZero();
-    grad.tail(nu) = grad_.tail(nu);
+    grad.setZero();
+    const double l = base_->gradient(y, u, grad.head(nx + nu));
+    for (int i = nu - 1; i >= 0; --i) std::swap(grad(nx + i), grad(nx + extra_ + i));
     return l;
   }
   // The base's [x | u] blocks go to the corners of [x alpha | u].
   void hessian(const double* y, const double* u, Eigen::Ref<Eigen::MatrixXd> hess) const override {
-    const int nx = base_->numStates(), nu = base_->numInputs();
-    base_->hessian(y, u, hess_);
+    const int nx = base_->numStates(), nu = base_->numInputs(), n = nx + nu + extra_;
     hess.setZero();
-    hess.topLeftCorner(nx, nx) = hess_.topLeftCorner(nx, nx);
-    hess.topRightCorner(nx, nu) = hess_.topRightCorner(nx, nu);
-    hess.bottomLeftCorner(nu, nx) = hess_.bottomLeftCorner(nu, nx);
-    hess.bottomRightCorner(nu, nu) = hess_.bottomRightCorner(nu, nu);
+    base_->hessian(y, u, hess.topLeftCorner(nx + nu, nx + nu));
+    detail::rotateColumns(hess, nx, nx + nu, n);
+    detail::rotateRows(hess, nx, nx + nu, n);
   }
 
  private:
   std::shared_ptr<const RunningCost> base_;
   int extra_;
-  mutable Eigen::VectorXd grad_;
-  mutable Eigen::MatrixXd hess_;
 };
 
 class PaddedFinalCost final : public FinalCost {

@@ -33,12 +33,8 @@ class AugmentedPlant final : public Plant {
  private:
   std::shared_ptr<const Plant> base_;
   int nx_, nu_, np_;
-  // Scratch for the base Jacobian and Hessian, so an evaluation allocates nothing (not
-  // thread-safe).
-  mutable Eigen::MatrixXd base_jacobian_, base_hessian_;
-  // The augmented index of each base column [x | u | alpha]: x i -> i, u i -> nx + np + i,
-  // alpha i -> nx + i.
-  std::vector<int> column_of_;
+  // No workspace: the base writes into the caller's matrices, whose columns are then moved
+  // in place, so one plant may be evaluated from several threads at once.
 };
 
 }  // namespace coopt

@@ -20,7 +20,7 @@
 //
 // A mechanism, H(q, p) qdd + N(q, qd, p) = tau(q, qd, u, p), is better written as those three
 // functions and wrapped in ManipulatorPlant<Functor> (manipulator_plant.h): the same exact
-// derivatives, several times cheaper (the bat's Hessian: 11 us against 49 us).
+// derivatives, several times cheaper (the bat's Hessian: 21 us against 64 us, benchmarks/README.md).
 //
 // Pitfalls:
 //  1. Design parameters p are T-typed arguments, never double members: a member would be
@@ -29,6 +29,10 @@
 //     for Jets, and a cast to double inside the functor drops derivatives.
 //  3. The Jacobian's columns are ordered [x | u | p]; its layout is fixed, so the
 //     collocation can build its sparsity pattern once.
+//  4. A plant is shared (problems copy the pointer), so its const evaluations hold no
+//     workspace: write into the caller's arrays. Every adapter of coopt's does, so one
+//     problem may be evaluated from several threads at once (tests/core/thread_safety_test.cpp);
+//     a plant of yours with `mutable` scratch would break that.
 #pragma once
 
 #include <memory>
