@@ -9,6 +9,7 @@ coopt_add_library(coopt_core core SOURCES
   src/collocated_trajectory.cpp
   src/collocation_options.cpp
   src/constraint_violations.cpp
+  src/derivative_check.cpp
   src/design_collocation.cpp
   src/design_sensitivity.cpp
   src/design_collocation_scaling.cpp

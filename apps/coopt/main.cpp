@@ -124,6 +124,14 @@ coopt::io::Labels parseLabels(const std::vector<std::string>& texts) {
 
 // The solve's exit status once the solver has run: files written, failures reported.
 int finishSolve(const coopt::study::SolveReport& report, const coopt::SolveArgs& a) {
+  const bool derivatives_wrong = (report.derivatives_at_start && !report.derivatives_at_start->passed()) ||
+                                 (report.derivatives_at_solution && !report.derivatives_at_solution->passed());
+  if (derivatives_wrong) {
+    std::cerr << "coopt: the NLP's derivatives disagree with finite differences (the worst entries are above); "
+              << a.out << "/solution.json left unchanged\n";
+    reportFailure(report, a.out);
+    return kSolverFailed;
+  }
   if (!report.solver.converged()) {
     std::cerr << "coopt: the solver failed (" << coopt::statusName(report.solver.status) << "); " << a.out
               << "/solution.json left unchanged\n";

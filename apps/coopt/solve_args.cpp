@@ -32,6 +32,8 @@ void addSolveOptions(CLI::App& c, SolveArgs& a) {
   c.add_option("--scaling", a.ipopt.scaling, "auto (from the bounds and the guess), gradient-based (Ipopt's own), off")
       ->capture_default_str();
   c.add_option("--print-level", a.ipopt.print_level, "Ipopt print_level 0..12")->capture_default_str();
+  c.add_flag("--check-derivatives", a.check_derivatives,
+             "check every derivative of the NLP against finite differences where the solve starts and ends");
   c.add_option("--ipopt", a.raw, "any Ipopt option, NAME=VALUE (repeatable)")
       ->allow_extra_args(false);  // one NAME=VALUE per --ipopt, so it never eats the problem name
 }
@@ -54,6 +56,7 @@ study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs&
   s.options.collocation = c;
   for (const std::string& r : a.raw) s.options.ipopt.raw.push_back(parseRawOption(r));
   if (!a.init.empty()) s.options.warm_start = io::readSolutionTrajectory(a.init, s.problem);
+  s.options.check_derivatives = a.check_derivatives;
   return s;
 }
 
@@ -79,6 +82,7 @@ std::vector<std::string> solveArguments(const SolveArgs& a) {
   add("--scaling", a.ipopt.scaling);
   add("--print-level", std::to_string(a.ipopt.print_level));
   for (const std::string& r : a.raw) add("--ipopt", r);
+  if (a.check_derivatives) v.push_back("--check-derivatives");
   return v;
 }
 

@@ -43,6 +43,19 @@ void printReference(std::ostream& out, const study::SolveReport& r) {
   out << "\n";
 }
 
+// A derivative check's verdict and its worst entries, named.
+void printDerivativeCheck(std::ostream& out, const char* where, const DerivativeCheck& c) {
+  out << "derivatives   at " << where << ": largest relative error gradient " << format("%.2g", c.gradient_error)
+      << ", Jacobian " << format("%.2g", c.jacobian_error) << ", Hessian " << format("%.2g", c.hessian_error)
+      << " (tolerance " << format("%.0e", c.tolerance) << "): " << (c.passed() ? "PASSED" : "FAILED")
+      << (c.finite ? "" : " (not finite at a perturbed point)") << "\n";
+  for (const auto* worst : {&c.worst_gradient, &c.worst_jacobian, &c.worst_hessian})
+    for (const DerivativeError& e : *worst)
+      if (e.error > c.tolerance)
+        out << "  " << format("%9.2e", e.error) << "  " << e.what << ": exact " << format("%.9g", e.exact)
+            << ", differences " << format("%.9g", e.difference) << "\n";
+}
+
 // One line per figure, a design parameter's in the problem's display units (the bat: ms/g),
 // a model constant's per SI unit of the constant.
 void printSensitivities(std::ostream& out, const study::SolveReport& report) {
@@ -100,6 +113,8 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
           << " (largest max - min over knots)\n";
   }
   printSensitivities(out, r);
+  if (r.derivatives_at_start) printDerivativeCheck(out, "the start", *r.derivatives_at_start);
+  if (r.derivatives_at_solution) printDerivativeCheck(out, "the solution", *r.derivatives_at_solution);
   if (r.verification.max_state_error.size() == 0) return;
   if (!r.residual.per_interval.empty()) {
     size_t worst = 0;

@@ -90,6 +90,17 @@ foreach(case "--scaling;off;off" "--scaling;gradient-based;gradient-based" "--ip
   endif()
 endforeach()
 
+# --check-derivatives: every derivative of the NLP against finite differences, where the
+# solve starts and where it ends (a wrong one is caught and named: DerivativeCheck.*).
+run(0 ${COOPT} solve mass_rail --check-derivatives --out ${WORK}/derivatives)
+expect_in("${out}" "derivatives   at the start: largest relative error gradient")
+expect_in("${out}" "derivatives   at the solution: largest relative error gradient")
+string(REGEX MATCHALL "\\(tolerance 1e-04\\): PASSED" passed "${out}")
+list(LENGTH passed npassed)
+if(NOT npassed EQUAL 2)
+  message(FATAL_ERROR "--check-derivatives: expected two PASSED checks in:\n${out}")
+endif()
+
 # Another transcription: lgl4 writes its interior nodes too (20 intervals x 3 + 1 rows).
 run(0 ${COOPT} solve brachistochrone --transcription lgl4 --out ${WORK}/lgl4)
 expect_in("${out}" "lgl4")

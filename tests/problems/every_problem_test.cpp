@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "coopt/augmented_problem.h"
+#include "coopt/derivative_check.h"
 #include "coopt/design_collocation.h"
 #include "coopt/problem_registry.h"
 #include "problems/every_problem.h"
@@ -239,6 +240,23 @@ TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) 
       testing::expectHessianMatchesFiniteDifferences(nlp, nlp.initialPoint(), 3, what + " at the guess");
       testing::expectHessianMatchesFiniteDifferences(nlp, z, 4, what + " random");
     }
+}
+
+// The library's own checker (coopt/derivative_check.h, `coopt solve --check-derivatives`)
+// passes on every problem, in both formulations and a low- and a high-order transcription.
+TEST_P(EveryProblem, DerivativeCheckPassesAtTheGuess) {
+  for (const auto& [t, f] : {std::pair{Transcription::kHermiteSimpson, ParamFormulation::kShared},
+                             std::pair{Transcription::kLobatto4, ParamFormulation::kAugmented}}) {
+    CollocationOptions options;
+    options.knots = 4;
+    options.formulation = f;
+    options.transcription = t;
+    DesignCollocation nlp(problem(), options);
+    const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(nlp.numConstraints(), -1.0, 1.0);
+    const DerivativeCheck c = checkDerivatives(nlp, nlp.initialPoint(), 1.0, lambda);
+    EXPECT_TRUE(c.passed()) << toString(t) << ", " << toString(f) << ": gradient " << c.gradient_error << ", Jacobian "
+                            << c.jacobian_error << ", Hessian " << c.hessian_error;
+  }
 }
 
 // From its default guess with its default options, each problem solves, meets its

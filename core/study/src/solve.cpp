@@ -1,5 +1,6 @@
 #include "coopt/study/solve.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "coopt/collocated_trajectory.h"
@@ -27,7 +28,7 @@ std::vector<DrawingFrame> drawFrames(const Drawing& drawing, const CollocatedTra
 // A guess the model cannot evaluate is the user's error, not the solver's. Ipopt starts
 // from the guess moved into the bounds, so that is the point checked (a design parameter
 // fixed at a value the dynamics divide by shows up here).
-void checkStartIsFinite(DesignCollocation& nlp, const std::string& name, bool warm) {
+Eigen::VectorXd checkStartIsFinite(DesignCollocation& nlp, const std::string& name, bool warm) {
   Eigen::VectorXd z0 = nlp.initialPoint(), lo(nlp.numVariables()), hi(nlp.numVariables());
   nlp.variableBounds(lo, hi);
   z0 = z0.cwiseMax(lo).cwiseMin(hi);
@@ -36,6 +37,15 @@ void checkStartIsFinite(DesignCollocation& nlp, const std::string& name, bool wa
     throw std::invalid_argument("problem '" + name + "': the dynamics are not finite at the " +
                                 (warm ? "warm start" : "initial guess") + ", first at " +
                                 nlp.firstNonFinite(z0.data()));
+  return z0;
+}
+
+// Multipliers for the Hessian's check where no solver has any yet: fixed, of both signs,
+// none zero, so every constraint's second derivatives count.
+Eigen::VectorXd checkMultipliers(int m) {
+  Eigen::VectorXd lambda(m);
+  for (int r = 0; r < m; ++r) lambda(r) = 0.5 + 0.5 * std::sin(1.0 + r) * (r % 2 ? -1.0 : 1.0);
+  return lambda;
 }
 
 // The check of a point against the physics: defects, residual, re-simulation.
@@ -59,16 +69,21 @@ CollocationOptions collocationOf(const TrajectoryProblem& problem, const SolveOp
 SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options) {
   DesignCollocation nlp(problem, collocationOf(problem, options));
   if (options.warm_start) nlp.setInitialGuess(*options.warm_start);
-  checkStartIsFinite(nlp, problem.name, options.warm_start.has_value());
+  const Eigen::VectorXd z0 = checkStartIsFinite(nlp, problem.name, options.warm_start.has_value());
+  SolveReport r;
+  if (options.check_derivatives)
+    r.derivatives_at_start = checkDerivatives(nlp, z0, 1.0, checkMultipliers(nlp.numConstraints()), options.derivative_check);
 
   const SolverResult result = IpoptSolver(options.ipopt).solve(nlp);
-  SolveReport r;
   r.problem = identityOf(problem);
   r.options = nlp.options();
   r.solver = result;  // the statistics only
   if (result.z.size() != nlp.numVariables()) return r;  // Ipopt stopped before iterating
 
   const double* z = result.z.data();
+  if (options.check_derivatives)
+    r.derivatives_at_solution =
+        checkDerivatives(nlp, result.z, 1.0, result.constraint_multipliers, options.derivative_check);
   r.trajectory = nlp.trajectory(z);
   r.param_spread = nlp.paramSpread(z);
   if (result.converged()) {

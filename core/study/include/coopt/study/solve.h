@@ -23,6 +23,7 @@
 #include <optional>
 
 #include "coopt/collocation_options.h"
+#include "coopt/derivative_check.h"
 #include "coopt/ipopt_options.h"
 #include "coopt/open_loop_verification.h"
 #include "coopt/study/solve_report.h"
@@ -40,6 +41,10 @@ struct SolveOptions {
   VerificationOptions verification;
   /// Start here (resampled onto the mesh) instead of the problem's guess.
   std::optional<Trajectory> warm_start;
+  /// Check every derivative of the NLP against finite differences where the solve starts and
+  /// where it ends (coopt/derivative_check.h; seconds at the bat's 81 knots).
+  bool check_derivatives = false;
+  DerivativeCheckOptions derivative_check;
 };
 
 /// The collocation options a solve uses: options.collocation if set, else the problem's defaults.

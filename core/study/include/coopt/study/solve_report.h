@@ -10,6 +10,7 @@
 
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 
 #include "coopt/collocation_options.h"
 #include "coopt/constraint_violations.h"
+#include "coopt/derivative_check.h"
 #include "coopt/design_sensitivity.h"
 #include "coopt/drawing.h"
 #include "coopt/open_loop_verification.h"
@@ -72,6 +74,9 @@ struct SolveReport {
   std::vector<Violation> violations;
   std::string first_non_finite;
   std::vector<DrawingFrame> frames;  ///< the problem's drawing along the trajectory; empty if none
+  /// With SolveOptions::check_derivatives: the check where the solve started (random
+  /// multipliers) and where it ended (the solver's multipliers).
+  std::optional<DerivativeCheck> derivatives_at_start, derivatives_at_solution;
 
   bool hasIterate() const { return trajectory.numKnots() > 0; }
   /// Converged and verified: a result to keep.
