@@ -7,15 +7,13 @@ namespace coopt::study {
 namespace {
 
 // Measures each solved point's F2, then hands it on.
-class MeasureRecorder : public ContinuationObserver {
+class MeasureRecorder : public ForwardingObserver {
  public:
-  MeasureRecorder(const ParetoMeasure& measure, ContinuationObserver& next) : measure_(measure), next_(next) {}
+  MeasureRecorder(const ParetoMeasure& measure, ContinuationObserver& next)
+      : ForwardingObserver(next), measure_(measure) {}
   void solved(const StudyPoint& point, const SolveReport& report, PointResult& result) override {
     if (report.hasIterate()) f2_[point.index] = measureValue(measure_, report.trajectory);
-    next_.solved(point, report, result);
-  }
-  void refused(const StudyPoint& point, const std::string& why, PointResult& result) override {
-    next_.refused(point, why, result);
+    ForwardingObserver::solved(point, report, result);
   }
   double f2(int index) const {
     const auto it = f2_.find(index);
@@ -24,7 +22,6 @@ class MeasureRecorder : public ContinuationObserver {
 
  private:
   const ParetoMeasure& measure_;
-  ContinuationObserver& next_;
   std::map<int, double> f2_;
 };
 
@@ -40,8 +37,9 @@ ParetoAnchor solveParetoAnchor(const SolveSetup& setup, const ParetoMeasure& mea
   return a;
 }
 
-std::vector<ParetoRow> solveParetoFront(const SolveSetup& setup, const ParetoMeasure& measure, const ParetoAnchor& anchor,
-                                        const std::vector<StudyPoint>& points, ContinuationObserver& observer) {
+std::vector<ParetoRow> solveParetoFront(const SolveSetup& setup, const ParetoMeasure& measure,
+                                        const ParetoAnchor& anchor, const std::vector<StudyPoint>& points,
+                                        ContinuationObserver& observer) {
   if (points.empty() || points.front().index != 0) throw std::invalid_argument("a front's points start with point 0");
   MeasureRecorder recorder(measure, observer);
   const std::vector<PointResult> results = solveInSequence(

@@ -6,20 +6,16 @@ namespace coopt::study {
 namespace {
 
 // Sets each converged point's sensitivity before the caller's observer sees it.
-class SensitivityFiller : public ContinuationObserver {
+class SensitivityFiller : public ForwardingObserver {
  public:
-  SensitivityFiller(const SweepSpec& spec, ContinuationObserver& next) : spec_(spec), next_(next) {}
+  SensitivityFiller(const SweepSpec& spec, ContinuationObserver& next) : ForwardingObserver(next), spec_(spec) {}
   void solved(const StudyPoint& point, const SolveReport& report, PointResult& result) override {
     if (result.converged()) result.sensitivity = sweptSensitivity(spec_, report.sensitivities);
-    next_.solved(point, report, result);
-  }
-  void refused(const StudyPoint& point, const std::string& why, PointResult& result) override {
-    next_.refused(point, why, result);
+    ForwardingObserver::solved(point, report, result);
   }
 
  private:
   const SweepSpec& spec_;
-  ContinuationObserver& next_;
 };
 
 }  // namespace

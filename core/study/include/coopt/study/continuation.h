@@ -22,6 +22,22 @@ class ContinuationObserver {
   virtual void refused(const StudyPoint& /*point*/, const std::string& /*why*/, PointResult& /*result*/) {}
 };
 
+/// An observer that hands everything on to another: a study that adds to each row (a
+/// sweep's sensitivity, a front's F2) overrides solved() and calls it.
+class ForwardingObserver : public ContinuationObserver {
+ public:
+  explicit ForwardingObserver(ContinuationObserver& next) : next_(next) {}
+  void solved(const StudyPoint& point, const SolveReport& report, PointResult& result) override {
+    next_.solved(point, report, result);
+  }
+  void refused(const StudyPoint& point, const std::string& why, PointResult& result) override {
+    next_.refused(point, why, result);
+  }
+
+ private:
+  ContinuationObserver& next_;
+};
+
 /// Applies every point's edits once without solving, so an edit that does not apply is
 /// found before anything is solved. Throws std::invalid_argument naming the point.
 void checkPoints(const SolveSetup& study, const std::vector<StudyPoint>& points);
