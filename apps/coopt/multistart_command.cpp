@@ -61,7 +61,7 @@ int runMultistart(const ProblemRegistry& registry, SolveArgs args, const Multist
   if (!m.emit_jobs.empty()) {
     io::JobListExecutor list(program, startJobs(args), m.emit_jobs);
     try {
-      study::multistart(options, list);
+      list.run(study::startPlans(options), {});  // nothing runs, so nothing to cluster
     } catch (const std::runtime_error& e) {
       std::cerr << "coopt: " << e.what() << "\n";
       return 2;
@@ -73,7 +73,9 @@ int runMultistart(const ProblemRegistry& registry, SolveArgs args, const Multist
       << "), max_iter " << args.ipopt.max_iterations << " each, " << m.jobs << " at a time, in " << dir << "/starts\n";
   const auto began = std::chrono::steady_clock::now();
   io::ProcessExecutor children(program, startJobs(args), m.jobs);
-  study::multistart(options, children, [&](const study::StartResult& r) {
+  // The report below clusters the outcomes it reads (as coopt merge does), so the starts are
+  // run here without study::multistart's own clustering.
+  children.run(study::startPlans(options), [&](const study::StartResult& r) {
     if (!r.run && !r.error.empty() && r.error.rfind("exit status", 0) != 0) std::cerr << "coopt: " << r.error << "\n";
     const std::optional<io::RunOutcome>& o = children.outcomes()[static_cast<size_t>(r.plan.index)];
     out << "  start " << fs::path(r.location).filename().string()

@@ -9,7 +9,7 @@ namespace {
 // Everything differenced at one point: F, grad F, G, and grad L = sigma grad F + J^T lambda.
 struct Values {
   double f = 0.0;
-  Eigen::VectorXd gradient, g, lagrangian_gradient;
+  Eigen::VectorXd gradient, g, jacobian, lagrangian_gradient;  ///< jacobian: the pattern's values
 };
 
 bool evaluate(DesignCollocation& nlp, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lambda,
@@ -17,13 +17,13 @@ bool evaluate(DesignCollocation& nlp, const Eigen::VectorXd& z, double sigma, co
   const int n = nlp.numVariables(), m = nlp.numConstraints();
   v.gradient.resize(n);
   v.g.resize(m);
-  Eigen::VectorXd jac(nlp.jacobianRows().size());
+  v.jacobian.resize(static_cast<Eigen::Index>(nlp.jacobianRows().size()));
   if (!nlp.objective(z.data(), v.f) || !nlp.objectiveGradient(z.data(), v.gradient.data()) ||
-      !nlp.constraints(z.data(), v.g.data()) || !nlp.jacobianValues(z.data(), jac.data()))
+      !nlp.constraints(z.data(), v.g.data()) || !nlp.jacobianValues(z.data(), v.jacobian.data()))
     return false;
   v.lagrangian_gradient = sigma * v.gradient;
-  for (Eigen::Index k = 0; k < jac.size(); ++k)
-    v.lagrangian_gradient(nlp.jacobianCols()[k]) += lambda(nlp.jacobianRows()[k]) * jac(k);
+  for (Eigen::Index k = 0; k < v.jacobian.size(); ++k)
+    v.lagrangian_gradient(nlp.jacobianCols()[k]) += lambda(nlp.jacobianRows()[k]) * v.jacobian(k);
   return true;
 }
 
@@ -92,10 +92,10 @@ DerivativeCheck checkDerivatives(DesignCollocation& nlp, const Eigen::VectorXd& 
   }
   // The exact derivatives, dense: the Jacobian by columns, the Hessian mirrored from its
   // lower triangle.
-  Eigen::VectorXd jac(nlp.jacobianRows().size()), hess(nlp.hessianRows().size());
-  nlp.jacobianValues(z.data(), jac.data());
+  Eigen::VectorXd hess(nlp.hessianRows().size());
   Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(m, n), hessian = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index k = 0; k < jac.size(); ++k) jacobian(nlp.jacobianRows()[k], nlp.jacobianCols()[k]) += jac(k);
+  for (Eigen::Index k = 0; k < at.jacobian.size(); ++k)
+    jacobian(nlp.jacobianRows()[k], nlp.jacobianCols()[k]) += at.jacobian(k);
   const bool has_hessian = nlp.hasHessian() && nlp.hessianValues(z.data(), sigma, lambda.data(), hess.data());
   for (Eigen::Index k = 0; has_hessian && k < hess.size(); ++k) {
     const int r = nlp.hessianRows()[k], c = nlp.hessianCols()[k];

@@ -26,7 +26,7 @@ struct PointResult {
   double value = kNaN;        ///< as StudyPoint::value
   int warm_from = -1;         ///< the point it actually started from (after any fallback)
   double sensitivity = kNaN;  ///< dJ*/d(value) as the solver reports it; NaN until a study sets it
-  RunSummary run;             ///< run.solver.status is Not_Solved-like (kInternalError) if it never ran
+  RunSummary run;             ///< run.solver.status is kNotSolved if the point never ran
 
   bool converged() const { return run.solver.converged(); }
   bool verified() const { return run.good(); }
