@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "coopt/io/solution_files.h"
@@ -18,7 +20,10 @@ namespace fs = std::filesystem;
 class SolutionReaderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("coopt_reader_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    // One folder per test and process: ctest -j runs this fixture's tests side by side, and
+    // gtest's random seed is the same in each of them.
+    dir_ = fs::temp_directory_path() / ("coopt_reader_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                        "_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     record_.problem.name = "mass_rail";
     record_.solver.status = SolverStatus::kSolveSucceeded;
