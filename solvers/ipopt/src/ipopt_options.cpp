@@ -18,6 +18,9 @@ void validate(const IpoptOptions& o) {
                                 "' is not one of: auto, exact, limited-memory");
   if (o.scaling != "auto" && o.scaling != "gradient-based" && o.scaling != "off")
     throw std::invalid_argument("scaling '" + o.scaling + "' is not one of: auto, gradient-based, off");
+  if (!(o.bound_relax_factor >= 0.0) || !std::isfinite(o.bound_relax_factor))
+    throw std::invalid_argument("ipopt bound_relax_factor must be >= 0 and finite (got " +
+                                std::to_string(o.bound_relax_factor) + ")");
   if (o.mumps_mem_percent < 1)
     throw std::invalid_argument("ipopt mumps_mem_percent must be >= 1, as Ipopt doubles it when MUMPS "
                                 "runs short (got " + std::to_string(o.mumps_mem_percent) + ")");

@@ -88,6 +88,7 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
   app->Options()->SetIntegerValue("print_level", options_.print_level);
   app->Options()->SetNumericValue("tol", options_.tolerance);
   app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
+  app->Options()->SetNumericValue("bound_relax_factor", options_.bound_relax_factor);
   app->Options()->SetStringValue("honor_original_bounds", options_.honor_original_bounds ? "yes" : "no");
   app->Options()->SetIntegerValue("mumps_mem_percent", options_.mumps_mem_percent);
   const bool exact = options_.hessian_approximation == "exact" ||

@@ -9,7 +9,7 @@ namespace coopt {
 namespace {
 
 // Ipopt reads bounds beyond +-1e19 as infinite (nlp_lower/upper_bound_inf).
-constexpr double kIpoptInfinity = 2e19;
+constexpr double kIpoptNoBound = 1e19, kIpoptInfinity = 2e19;
 
 void clampInfinite(Ipopt::Number* v, Ipopt::Index n) {
   for (Ipopt::Index i = 0; i < n; ++i) v[i] = std::clamp(v[i], -kIpoptInfinity, kIpoptInfinity);
@@ -42,6 +42,18 @@ class ScopedTimer {
 
 }  // namespace
 
+NlpAdapter::NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling)
+    : nlp_(nlp),
+      exact_hessian_(exact_hessian),
+      scaling_(scaling),
+      variable_scale_(scaling ? scaling->variables : Eigen::VectorXd::Ones(nlp.numVariables())),
+      physical_z_(nlp.numVariables()) {}
+
+const double* NlpAdapter::physical(const Ipopt::Number* x) {
+  physical_z_ = Eigen::Map<const Eigen::VectorXd>(x, physical_z_.size()).cwiseQuotient(variable_scale_);
+  return physical_z_.data();
+}
+
 bool NlpAdapter::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                               Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   n = nlp_.numVariables();
@@ -57,6 +69,10 @@ bool NlpAdapter::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Numb
   using Map = Eigen::Map<Eigen::VectorXd>;
   nlp_.variableBounds(Map(x_l, n), Map(x_u, n));
   nlp_.constraintBounds(Map(g_l, m), Map(g_u, m));
+  for (Ipopt::Index i = 0; i < n; ++i) {  // a bound Ipopt reads as none stays none
+    if (std::abs(x_l[i]) < kIpoptNoBound) x_l[i] *= variable_scale_(i);
+    if (std::abs(x_u[i]) < kIpoptNoBound) x_u[i] *= variable_scale_(i);
+  }
   clampInfinite(x_l, n);
   clampInfinite(x_u, n);
   clampInfinite(g_l, m);
@@ -68,28 +84,31 @@ bool NlpAdapter::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* 
                                     Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
                                     Ipopt::Number*) {
   if (!init_x || init_z || init_lambda) return false;  // no warm start of multipliers
-  const Eigen::VectorXd z0 = nlp_.initialPoint();
-  std::copy(z0.data(), z0.data() + n, x);
+  Eigen::Map<Eigen::VectorXd>(x, n) = nlp_.initialPoint().cwiseProduct(variable_scale_);
   return true;
 }
 
 bool NlpAdapter::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj) {
   ++f_evals_;
   const ScopedTimer timer(evaluation_seconds_);
-  return guarded([&] { return nlp_.objective(x, obj); });
+  return guarded([&] { return nlp_.objective(physical(x), obj); });
 }
 
 bool NlpAdapter::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad) {
   ++grad_evals_;
   const ScopedTimer timer(evaluation_seconds_);
-  return guarded([&] { return nlp_.objectiveGradient(x, grad); });
+  return guarded([&] {
+    if (!nlp_.objectiveGradient(physical(x), grad)) return false;
+    Eigen::Map<Eigen::VectorXd>(grad, variable_scale_.size()).array() /= variable_scale_.array();
+    return true;
+  });
 }
 
 bool NlpAdapter::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
                         Ipopt::Number* g) {
   ++g_evals_;
   const ScopedTimer timer(evaluation_seconds_);
-  return guarded([&] { return nlp_.constraints(x, g); });
+  return guarded([&] { return nlp_.constraints(physical(x), g); });
 }
 
 bool NlpAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
@@ -102,7 +121,12 @@ bool NlpAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
   }
   ++jac_evals_;
   const ScopedTimer timer(evaluation_seconds_);
-  return guarded([&] { return nlp_.jacobianValues(x, values); });
+  return guarded([&] {
+    if (!nlp_.jacobianValues(physical(x), values)) return false;
+    const std::vector<int>& cols = nlp_.jacobianCols();
+    for (Ipopt::Index k = 0; k < nele_jac; ++k) values[k] /= variable_scale_(cols[k]);
+    return true;
+  });
 }
 
 bool NlpAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
@@ -116,16 +140,21 @@ bool NlpAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
   }
   ++hess_evals_;
   const ScopedTimer timer(evaluation_seconds_);
-  return guarded([&] { return nlp_.hessianValues(x, obj_factor, lambda, values); });
+  return guarded([&] {
+    if (!nlp_.hessianValues(physical(x), obj_factor, lambda, values)) return false;
+    const std::vector<int>&rows = nlp_.hessianRows(), &cols = nlp_.hessianCols();
+    for (Ipopt::Index k = 0; k < nele_hess; ++k) values[k] /= variable_scale_(rows[k]) * variable_scale_(cols[k]);
+    return true;
+  });
 }
 
 bool NlpAdapter::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
-                                        Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                                        Ipopt::Number*, bool& use_g_scaling, Ipopt::Index m,
                                         Ipopt::Number* g_scaling) {
   if (!scaling_) return false;
   obj_scaling = scaling_->objective;
-  use_x_scaling = use_g_scaling = true;
-  std::copy_n(scaling_->variables.data(), n, x_scaling);
+  use_x_scaling = false;  // the variables are already scaled (see the constructor)
+  use_g_scaling = true;
   std::copy_n(scaling_->constraints.data(), m, g_scaling);
   return true;
 }
@@ -135,9 +164,11 @@ void NlpAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ip
                                    const Ipopt::Number*, const Ipopt::Number* lambda,
                                    Ipopt::Number obj_value, const Ipopt::IpoptData*,
                                    Ipopt::IpoptCalculatedQuantities*) {
-  final_z_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-  final_z_lower_ = Eigen::Map<const Eigen::VectorXd>(z_L, n);
-  final_z_upper_ = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+  // Back to the NLP's own variables: z = x / d, and a bound multiplier of d z is d times
+  // one of z (the gradient with respect to x is the gradient with respect to z over d).
+  final_z_ = Eigen::Map<const Eigen::VectorXd>(x, n).cwiseQuotient(variable_scale_);
+  final_z_lower_ = Eigen::Map<const Eigen::VectorXd>(z_L, n).cwiseProduct(variable_scale_);
+  final_z_upper_ = Eigen::Map<const Eigen::VectorXd>(z_U, n).cwiseProduct(variable_scale_);
   final_lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
   final_objective_ = obj_value;
 }

@@ -1,4 +1,12 @@
 // Private: presents a coopt::Nlp to Ipopt as a TNLP and counts the evaluations.
+//
+// With scale factors, Ipopt sees the scaled variables x = d z (d: ScaleFactors::variables,
+// one over each variable's typical magnitude) rather than z with Ipopt's own x-scaling.
+// The two are the same change of variables but for one thing: Ipopt relaxes every bound
+// by bound_relax_factor * max(1, |bound|) in the units the TNLP poses it in. Posed in z
+// (SI), a 2e-4 N m torque limit was relaxed by 1e-8 N m, 5e-5 of itself, and the answer
+// rode the relaxed bound; posed in x, each bound is relaxed by 1e-8 of its variable's
+// typical magnitude (which is at least the bound's size: coopt/typical_magnitude.h).
 #pragma once
 
 #include <IpTNLP.hpp>
@@ -18,8 +26,7 @@ class NlpAdapter final : public Ipopt::TNLP {
   /// exact_hessian: hand Ipopt the NLP's own Hessian (Nlp::hasHessian() must hold).
   /// scaling: what get_scaling_parameters answers; null: none (Ipopt then asks only with
   /// nlp_scaling_method=user-scaling, which the solver does not set without factors).
-  NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling)
-      : nlp_(nlp), exact_hessian_(exact_hessian), scaling_(scaling) {}
+  NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -48,7 +55,7 @@ class NlpAdapter final : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
   const Eigen::VectorXd& finalPoint() const { return final_z_; }
-  /// Ipopt's multipliers at the final point, in the NLP's own (unscaled) terms.
+  /// The final point and Ipopt's multipliers there, in the NLP's own (unscaled) terms.
   const Eigen::VectorXd& finalLowerBoundMultipliers() const { return final_z_lower_; }
   const Eigen::VectorXd& finalUpperBoundMultipliers() const { return final_z_upper_; }
   const Eigen::VectorXd& finalConstraintMultipliers() const { return final_lambda_; }
@@ -62,9 +69,13 @@ class NlpAdapter final : public Ipopt::TNLP {
   double evaluationSeconds() const { return evaluation_seconds_; }
 
  private:
+  /// z = x / d for Ipopt's x, in a member buffer (an adapter serves one solve at a time).
+  const double* physical(const Ipopt::Number* x);
+
   Nlp& nlp_;
   bool exact_hessian_;
   const ScaleFactors* scaling_;
+  Eigen::VectorXd variable_scale_, physical_z_;
   Eigen::VectorXd final_z_, final_z_lower_, final_z_upper_, final_lambda_;
   double final_objective_ = 0.0;
   double evaluation_seconds_ = 0.0;

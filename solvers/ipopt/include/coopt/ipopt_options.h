@@ -18,11 +18,17 @@ struct IpoptOptions {
   std::string hessian_approximation = "auto";
   /// "auto" (Nlp::scaleFactors, else gradient-based; fastest on the bat), "gradient-based" (Ipopt's own) or "off".
   std::string scaling = "auto";
-  /// Ipopt "honor_original_bounds". Ipopt relaxes every bound by bound_relax_factor (1e-8
-  /// relative) while it iterates; "yes" then moves the answer onto the original bounds,
-  /// which breaks the defects of inputs that ride a bound (the bat perch: 5e-3 rad/s^2
-  /// against the 1.2e-8 Ipopt reports). coopt returns the point Ipopt converged to, which
-  /// meets the dynamics and lies within 1e-8 max(1, |bound|) of each bound.
+  /// Ipopt "bound_relax_factor": each bound is relaxed by this times max(1, |bound|) in the
+  /// solver's scaled units, i.e. times the variable's typical magnitude with auto scaling
+  /// (solvers/ipopt/src/nlp_adapter.h). The answer rides the relaxed bound, and the
+  /// verification allows 1e-8 (coopt/bound_check.h): 1e-9 keeps a margin of ten where
+  /// Ipopt's 1e-8 would leave the bounds of cart_pole and mass_rail at 9.9e-9 and 9.7e-9,
+  /// at no iteration on the bat (0 costs it 14).
+  double bound_relax_factor = 1e-9;
+  /// Ipopt "honor_original_bounds": "yes" moves the answer onto the original bounds
+  /// afterwards, which breaks the defects of what rides a bound (cart_pole: 5.9e-7 against
+  /// 1.7e-10). coopt returns the point Ipopt converged to, which meets the dynamics and
+  /// keeps each bound to bound_relax_factor of its variable's typical magnitude.
   bool honor_original_bounds = false;
   /// MUMPS's workspace beyond its own estimate, in percent (Ipopt "mumps_mem_percent", whose
   /// 1000 clears 11 times the estimate at every factorisation: half the solve at K = 320).
