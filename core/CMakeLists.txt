@@ -8,6 +8,7 @@ coopt_add_library(coopt_core core SOURCES
   src/augmented_problem.cpp
   src/collocated_trajectory.cpp
   src/collocation_options.cpp
+  src/bound_check.cpp
   src/constraint_violations.cpp
   src/derivative_check.cpp
   src/design_collocation.cpp

@@ -139,9 +139,7 @@ int finishSolve(const coopt::study::SolveReport& report, const coopt::SolveArgs&
     return kSolverFailed;
   }
   if (!report.verified) {
-    std::cerr << "coopt: the re-simulated trajectory deviates from the collocation by more than "
-                 "the problem's tolerance; "
-              << a.out << "/solution.json left unchanged\n";
+    std::cerr << "coopt: " << coopt::whyNotVerified(report) << "; " << a.out << "/solution.json left unchanged\n";
     reportFailure(report, a.out);
     return kVerificationFailed;
   }

@@ -77,6 +77,23 @@ void printSensitivities(std::ostream& out, const study::SolveReport& report) {
   }
 }
 
+// One line per bound check: the worst crossing relative to its typical magnitude, where.
+void printBoundCheck(std::ostream& out, const BoundCheck& b, double sampled_tolerance) {
+  const auto line = [&](const char* label, const BoundViolation& v, double tolerance) {
+    out << label;
+    if (!v.any())
+      out << "none crossed";
+    else
+      out << format("%.2g", v.relative) << " of its typical magnitude (" << v.what << ", " << format("%.3g", v.amount)
+          << " out)";
+    out << ", tolerance " << format("%.0e", tolerance) << (v.relative > tolerance ? ": EXCEEDED" : "") << "\n";
+  };
+  line("bounds        at the nodes: ", b.returned_point, BoundCheck::kVariableTolerance);
+  line("              between them: ", b.collocation, sampled_tolerance);
+  line("              re-simulated: ", b.resimulation, sampled_tolerance);
+  out << "              " << (b.passed(sampled_tolerance) ? "PASSED" : "FAILED") << "\n";
+}
+
 }  // namespace
 
 void printSummary(std::ostream& out, const study::SolveReport& r) {
@@ -124,12 +141,31 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
         << format("%.3g", r.residual.sum) << " over " << r.residual.per_interval.size() << " intervals; largest defect "
         << format("%.3g", r.max_defect) << "\n";
   }
+  const bool headline_ok = r.verification.finite && r.headline_error <= p.headline_tolerance;
   out << "verification  " << p.headline_state << " max deviation " << format("%.3g", r.headline_error) << " "
       << p.headline_unit << " (tolerance " << format("%.1g", p.headline_tolerance)
-      << "): " << (r.verified ? "PASSED" : "FAILED") << "\n";
+      << "): " << (headline_ok ? "PASSED" : "FAILED") << "\n";
+  printBoundCheck(out, r.bounds, p.bound_tolerance);
   Eigen::Index worst = 0;
   const double final_max = r.verification.final_state_error.maxCoeff(&worst);
   out << "final knot    largest state deviation " << format("%.3g", final_max) << " (" << p.state_names[worst] << ")\n";
+}
+
+std::string whyNotVerified(const study::SolveReport& r) {
+  const study::ProblemIdentity& p = r.problem;
+  std::string why;
+  if (!r.verification.finite || !(r.headline_error <= p.headline_tolerance))
+    why = "the re-simulated trajectory deviates from the collocation by more than the problem's tolerance";
+  const BoundCheck& b = r.bounds;
+  const auto add = [&](const BoundViolation& v, double tolerance, const char* where) {
+    if (!(v.relative > tolerance)) return;
+    why += (why.empty() ? "" : "; ") + v.what + " is outside its bound" + where + " by " + format("%.3g", v.amount) +
+           " (" + format("%.2g", v.relative) + " of its typical magnitude, tolerance " + format("%.0e", tolerance) + ")";
+  };
+  add(b.returned_point, BoundCheck::kVariableTolerance, "");
+  add(b.collocation, p.bound_tolerance, " on the collocation's polynomial");
+  add(b.resimulation, p.bound_tolerance, " on the re-simulation");
+  return why.empty() ? "the verification failed" : why;
 }
 
 }  // namespace coopt

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 
 #include "coopt/study/solve_report.h"
 
@@ -10,5 +11,8 @@ namespace coopt {
 /// The solve's status, cost, objective (in the problem's display unit), its error against a
 /// reference if the problem has one, the design, the sensitivities and the verification.
 void printSummary(std::ostream& out, const study::SolveReport& report);
+
+/// Why a converged report is not verified, in a clause: the re-simulation, a bound, or both.
+std::string whyNotVerified(const study::SolveReport& report);
 
 }  // namespace coopt

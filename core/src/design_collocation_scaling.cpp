@@ -53,4 +53,11 @@ bool DesignCollocation::scaleFactors(double& objective, Eigen::Ref<Eigen::Vector
   return true;
 }
 
+Eigen::VectorXd DesignCollocation::typicalMagnitudes() const {
+  double objective = 1.0;
+  Eigen::VectorXd variables(num_vars_), constraints(num_cons_);
+  scaleFactors(objective, variables, constraints);
+  return variables.cwiseInverse();
+}
+
 }  // namespace coopt

@@ -33,6 +33,7 @@ VerificationReport verifyOpenLoop(const CollocatedTrajectory& c, const Verificat
   report.sample_t.setZero(samples);
   report.sample_x.setZero(samples, nx);
   report.sample_x_collocation.setZero(samples, nx);
+  report.sample_u.setZero(samples, nu);
   int sample = 0;
   for (int k = 0; k < c.numIntervals(); ++k) {
     const double t0 = c.knotTime(k), t1 = c.knotTime(k + 1), h = t1 - t0;
@@ -50,7 +51,8 @@ VerificationReport verifyOpenLoop(const CollocatedTrajectory& c, const Verificat
       if (sample < samples) {
         report.sample_t(sample) = t;
         report.sample_x.row(sample) = Eigen::Map<const Eigen::RowVectorXd>(s.data(), nx);
-        report.sample_x_collocation.row(sample++) = xc.transpose();
+        report.sample_x_collocation.row(sample) = xc.transpose();
+        report.sample_u.row(sample++) = u.transpose();
       }
       for (int i = 0; i < nx; ++i) {
         const double e = std::abs(s[i] - xc(i));

@@ -60,6 +60,8 @@ void validate(const TrajectoryProblem& p) {
   if (p.final_cost && p.final_cost->numStates() != nx)
     fail(p, "final cost size does not match the plant");
   if (p.headline_state < 0 || p.headline_state >= nx) fail(p, "headline state out of range");
+  if (!(p.bound_tolerance >= 0.0) || !std::isfinite(p.bound_tolerance))
+    fail(p, "bound tolerance " + std::to_string(p.bound_tolerance) + " is not a finite number >= 0");
   if (p.defaults.knots < 2) fail(p, "default knot count below 2");
   const auto checkUnits = [&](const std::vector<std::string>& units, int n, const std::string& kind) {
     if (!units.empty() && static_cast<int>(units.size()) != n)

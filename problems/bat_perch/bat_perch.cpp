@@ -74,6 +74,10 @@ TrajectoryProblem makeProblem() {
   p.param_units = {"kg", "kg", "kg"};
   p.headline_state = 0;        // pitch q_y, the thesis' fig. 4.5
   p.headline_tolerance = 1e-4; // rad
+  // The tail rides its +-90 degree limit, and the Hermite cubic between two knots on the
+  // limit crosses it by 1.5e-4 rad (9.5e-5 of pi/2) at 81 knots: the same order as the
+  // 1e-4 rad the re-simulation is allowed, so the same tolerance, relative.
+  p.bound_tolerance = 1e-4;
   p.headline_unit = "rad";
   p.param_unit = "g";
   p.param_display_scale = 1.0 / kGram;

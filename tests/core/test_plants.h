@@ -53,4 +53,21 @@ inline TrajectoryProblem minimumTime(double d, double m_lo = 1.0, double m_hi = 
   return p;
 }
 
+/// Bryson and Denham's state-bounded double integrator (Bryson & Ho, Applied Optimal
+/// Control, 1975, section 3.11): q'' = u from (0, 1) to (0, -1) in T = 1 with q <= l,
+/// minimising the integral of u^2 (twice their cost). For l <= 1/6 the optimum is
+/// 8 / (9 l), 16 / 3 at l = 1/6, where q touches its bound only at t = 1/2.
+inline TrajectoryProblem brysonDenham(double l) {
+  TrajectoryProblem p = minimumEnergy(0.0, 1.0);
+  p.name = "bryson_denham";
+  p.state_bounds.upper(0) = l;
+  p.initial.b = Eigen::Vector2d(0.0, 1.0);
+  p.final.b = Eigen::Vector2d(0.0, -1.0);
+  p.initial_guess = [](int knots) {
+    return linearGuess(knots, 1.0, Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.0, -1.0), 1,
+                       Eigen::VectorXd::Constant(1, 1.0));
+  };
+  return p;
+}
+
 }  // namespace coopt::testing

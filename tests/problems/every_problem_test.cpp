@@ -260,7 +260,8 @@ TEST_P(EveryProblem, DerivativeCheckPassesAtTheGuess) {
 }
 
 // From its default guess with its default options, each problem solves, meets its
-// boundary conditions and passes its own re-simulation check.
+// boundary conditions, keeps every bound of every variable to 1e-8 of the variable's
+// typical magnitude, and passes its own re-simulation and bound checks.
 TEST_P(EveryProblem, SolvesFromItsDefaultGuess) {
   const TrajectoryProblem p = problem();
   const study::SolveReport o = solveWith(p, p.defaults, IpoptOptions{});
@@ -273,6 +274,10 @@ TEST_P(EveryProblem, SolvesFromItsDefaultGuess) {
   if (p.final.rows() > 0) {
     EXPECT_LT((p.final.A * xN - p.final.b).cwiseAbs().maxCoeff(), 1e-6);
   }
+  EXPECT_LE(o.bounds.returned_point.relative, BoundCheck::kVariableTolerance) << o.bounds.returned_point.what;
+  EXPECT_TRUE(o.bounds.passed(p.bound_tolerance))
+      << o.bounds.collocation.what << " " << o.bounds.collocation.relative << "; " << o.bounds.resimulation.what << " "
+      << o.bounds.resimulation.relative;
   EXPECT_TRUE(o.verified) << o.problem.headline_state << " deviates by " << o.headline_error;
 }
 

@@ -80,6 +80,10 @@ class DesignCollocation final : public Nlp {
   bool scaleFactors(double& objective, Eigen::Ref<Eigen::VectorXd> variables,
                     Eigen::Ref<Eigen::VectorXd> constraints) const override;
 
+  /// Each variable's typical magnitude, the reciprocal of scaleFactors()' variables: the
+  /// unit the solver's tolerances and bound relaxation are relative to (coopt/bound_check.h).
+  Eigen::VectorXd typicalMagnitudes() const;
+
   /// z packed from a trajectory with a row per node (times are read only at the knots: t_f
   /// and, with free steps, the step lengths).
   Eigen::VectorXd pack(const Trajectory& trajectory) const;

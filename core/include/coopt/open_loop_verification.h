@@ -36,6 +36,7 @@ struct VerificationReport {
   /// appear twice).
   Eigen::VectorXd sample_t;
   Eigen::MatrixXd sample_x, sample_x_collocation;
+  Eigen::MatrixXd sample_u;  ///< the transcription's input at the same times
 };
 
 /// Replays the inputs from the first node's state; throws std::invalid_argument for

@@ -78,6 +78,10 @@ struct TrajectoryProblem {
   int headline_state = 0;
   /// The verification fails when the headline state's re-simulation deviation exceeds this.
   double headline_tolerance = 1e-4;
+  /// The verification fails when a state or input crosses its bound between the nodes (on
+  /// the collocation's polynomials or the re-simulation) by more than this times its
+  /// typical magnitude (coopt/bound_check.h).
+  double bound_tolerance = 1e-6;
   std::string headline_unit;            ///< for display only, e.g. "rad"
   std::string param_unit;               ///< for display only, e.g. "g"
   double param_display_scale = 1.0;     ///< SI value times this is shown in param_unit

@@ -48,6 +48,19 @@ json frames(const std::vector<DrawingFrame>& frames) {
 }
 
 // Each figure with the unit it is in, e.g. "s/kg" (coopt/design_sensitivity.h).
+// The three bound checks of coopt/bound_check.h, each its worst crossing (null: none).
+json boundCheckJson(const BoundCheck& b, double sampled_tolerance) {
+  const auto one = [](const BoundViolation& v, double tolerance) {
+    if (!v.any()) return json{{"worst", nullptr}, {"tolerance", tolerance}};
+    return json{{"worst", {{"what", v.what}, {"amount", v.amount}, {"relative", v.relative}}}, {"tolerance", tolerance}};
+  };
+  return {{"at_nodes", one(b.returned_point, BoundCheck::kVariableTolerance)},
+          {"between_nodes", one(b.collocation, sampled_tolerance)},
+          {"resimulated", one(b.resimulation, sampled_tolerance)},
+          {"relative_to", "each quantity's typical magnitude"},
+          {"passed", b.passed(sampled_tolerance)}};
+}
+
 json sensitivitiesJson(const SolveReport& s) {
   json out = json::array();
   for (const ParameterSensitivity& p : s.sensitivities)
@@ -116,7 +129,8 @@ json toJson(const SolveReport& s) {
   if (s.verification.sample_t.size() > 0)
     j["resimulation"] = {{"t", vec(s.verification.sample_t)},
                          {"x", rows(s.verification.sample_x)},
-                         {"x_collocation", rows(s.verification.sample_x_collocation)}};
+                         {"x_collocation", rows(s.verification.sample_x_collocation)},
+                         {"u", rows(s.verification.sample_u)}};
   if (!s.frames.empty()) j["drawing"] = {{"frames", frames(s.frames)}};
   if (!s.violations.empty() || !s.first_non_finite.empty()) {
     json v = json::array();
@@ -128,7 +142,8 @@ json toJson(const SolveReport& s) {
                        {"tolerance", s.problem.headline_tolerance},
                        {"passed", s.verified},
                        {"max_state_error", vec(s.verification.max_state_error)},
-                       {"final_state_error", vec(s.verification.final_state_error)}};
+                       {"final_state_error", vec(s.verification.final_state_error)},
+                       {"bounds", boundCheckJson(s.bounds, s.problem.bound_tolerance)}};
   return j;
 }
 

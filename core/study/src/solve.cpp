@@ -48,7 +48,22 @@ Eigen::VectorXd checkMultipliers(int m) {
   return lambda;
 }
 
-// The check of a point against the physics: defects, residual, re-simulation.
+// The bounds of a point: its variables, then the states and inputs between its nodes,
+// each relative to the typical magnitude at the first node (a node's variables are
+// [x u] of the problem, or [x alpha u] in the augmented formulation).
+BoundCheck checkBounds(const TrajectoryProblem& problem, DesignCollocation& nlp, const double* z,
+                       const VerificationReport& verification) {
+  BoundCheck check;
+  check.returned_point = worstVariableBound(nlp, z);
+  const Eigen::VectorXd typical = nlp.typicalMagnitudes();
+  const int nx = problem.plant->numStates(), nu = problem.plant->numInputs();
+  const int stride = nlp.transcribedPlant().numStates() + nu;
+  addSampledBounds(problem, typical.head(nx), typical.segment(stride - nu, nu), verification, check);
+  return check;
+}
+
+// The check of a point against the physics and its bounds: defects, residual,
+// re-simulation, bounds at and between the nodes.
 void verify(const TrajectoryProblem& problem, DesignCollocation& nlp, const double* z,
             const VerificationOptions& options, SolveReport& r) {
   r.max_defect = nlp.maxDefect(z);
@@ -57,7 +72,9 @@ void verify(const TrajectoryProblem& problem, DesignCollocation& nlp, const doub
   r.verification = verifyOpenLoop(collocated, options);
   if (problem.drawing) r.frames = drawFrames(problem.drawing, collocated);
   r.headline_error = r.verification.max_state_error(problem.headline_state);
-  r.verified = r.verification.finite && r.headline_error <= problem.headline_tolerance;
+  r.bounds = checkBounds(problem, nlp, z, r.verification);
+  r.verified = r.verification.finite && r.headline_error <= problem.headline_tolerance &&
+               r.bounds.passed(problem.bound_tolerance);
 }
 
 }  // namespace

@@ -26,6 +26,7 @@ ProblemIdentity identityOf(const TrajectoryProblem& p) {
   id.headline_state = id.state_names.at(p.headline_state);
   id.headline_unit = p.headline_unit;
   id.headline_tolerance = p.headline_tolerance;
+  id.bound_tolerance = p.bound_tolerance;
   id.reference = p.reference;
   return id;
 }

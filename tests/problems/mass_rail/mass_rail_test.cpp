@@ -54,6 +54,26 @@ TEST(MassRail, ErrorShrinksFourfoldFrom21To41Knots) {
   EXPECT_NEAR(fine.trajectory.p(0), mass_rail::kMassLo, 1e-6);
 }
 
+// lgl4 interpolates the input by the cubic through each interval's four nodes, so where
+// the force switches from +F_max to -F_max the cubic overshoots |F| <= F_max between the
+// nodes (by 12 % of F_max at 81 knots), every node within its bounds. The bound check
+// between the nodes fails it on its own; the re-simulation replays that same cubic and
+// cannot see a crossed bound.
+TEST(MassRail, Lgl4InputOvershootsItsBoundBetweenNodesAndFailsTheVerification) {
+  const TrajectoryProblem p = mass_rail::makeProblem();
+  CollocationOptions options = p.defaults;
+  options.knots = 81;
+  options.transcription = Transcription::kLobatto4;
+  const study::SolveReport o = solveWith(p, options, IpoptOptions{});
+  ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
+  EXPECT_LE(o.bounds.returned_point.relative, BoundCheck::kVariableTolerance) << o.bounds.returned_point.what;
+  EXPECT_EQ(o.bounds.collocation.what.substr(0, 10), "force at t");
+  EXPECT_GT(o.bounds.collocation.amount, 0.1 * mass_rail::kMaxForce);
+  EXPECT_FALSE(o.bounds.resimulation.any());
+  EXPECT_FALSE(o.bounds.passed(p.bound_tolerance));
+  EXPECT_FALSE(o.verified);
+}
+
 TEST(MassRail, GuessDoesNotUseTheAnswer) {
   const TrajectoryProblem p = mass_rail::makeProblem();
   const Trajectory g = p.initial_guess(21);

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "coopt/bound_check.h"
 #include "coopt/collocation_options.h"
 #include "coopt/constraint_violations.h"
 #include "coopt/derivative_check.h"
@@ -43,6 +44,7 @@ struct ProblemIdentity {
   double objective_display_scale = 1.0;
   std::string headline_state, headline_unit;  ///< the state the verification reports, e.g. "q_y", "rad"
   double headline_tolerance = 0.0;
+  double bound_tolerance = 0.0;  ///< TrajectoryProblem::bound_tolerance
   ReferenceObjective reference;  ///< the optimum known from elsewhere, if any
 };
 
@@ -69,7 +71,10 @@ struct SolveReport {
   ResidualErrors residual;          ///< the per-interval error estimate (coopt/residual_error.h)
   VerificationReport verification;  ///< the open-loop re-simulation
   double headline_error = 0.0;      ///< verification.max_state_error of the headline state
-  bool verified = false;            ///< finite, and headline_error within the problem's tolerance
+  BoundCheck bounds;                ///< the returned point's and the trajectories' bound violations
+  /// Finite, headline_error within the problem's tolerance, and bounds.passed(the problem's
+  /// bound tolerance).
+  bool verified = false;
   // After a failed solve: what is violated, and where values stop being finite.
   std::vector<Violation> violations;
   std::string first_non_finite;
