@@ -20,6 +20,8 @@ void addSolveOptions(CLI::App& c, SolveArgs& a) {
       ->check(CLI::IsMember({"equal", "free"}));
   c.add_option("--quadrature", a.quadrature, "running-cost quadrature (default: the problem's)")
       ->check(CLI::IsMember({"trapezoid", "collocation"}));
+  c.add_flag("--bound-midpoints", a.bound_midpoints,
+             "hermite-simpson: keep each interval's midpoint state within the state bounds too");
   c.add_option("--set", a.set, "change the problem: KEY=VALUE (repeatable; coopt describe NAME lists the keys)")
       ->allow_extra_args(false);
   c.add_option("--config", a.config, "a JSON file of settings, applied before --set");
@@ -53,6 +55,7 @@ study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs&
   if (!a.formulation.empty()) c.formulation = parseFormulation(a.formulation);
   if (!a.time_steps.empty()) c.time_steps = parseTimeSteps(a.time_steps);
   if (!a.quadrature.empty()) c.quadrature = parseQuadrature(a.quadrature);
+  if (a.bound_midpoints) c.bound_midpoints = true;
   s.options.collocation = c;
   for (const std::string& r : a.raw) s.options.ipopt.raw.push_back(parseRawOption(r));
   if (!a.init.empty()) s.options.warm_start = io::readSolutionTrajectory(a.init, s.problem);
@@ -73,6 +76,7 @@ std::vector<std::string> solveArguments(const SolveArgs& a) {
   add("--formulation", a.formulation);
   add("--time-steps", a.time_steps);
   add("--quadrature", a.quadrature);
+  if (a.bound_midpoints) v.push_back("--bound-midpoints");
   add("--config", a.config);
   for (const std::string& s : a.set) add("--set", s);
   add("--init", a.init);

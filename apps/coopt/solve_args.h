@@ -27,6 +27,7 @@ struct SolveArgs {
   std::string init;              ///< a solution.json to start from
   std::string config;            ///< a JSON file of settings
   std::vector<std::string> set;  ///< KEY=VALUE settings, after the config file's
+  bool bound_midpoints = false;    ///< CollocationOptions::bound_midpoints
   bool check_derivatives = false;  ///< finite-difference check where the solve starts and ends
 };
 

@@ -30,7 +30,7 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem,
       original_(problem),
       options_(options),
       plant_(problem_.plant),
-      defect_(makeIntervalDefect(options.transcription, *plant_)),
+      defect_(makeIntervalDefect(options.transcription, *plant_, options.bound_midpoints)),
       knots_(options.knots > 0 ? options.knots : problem.defaults.knots),
       s_(defect_->numNodes()),
       nodes_((knots_ - 1) * (s_ - 1) + 1),
@@ -93,6 +93,11 @@ void DesignCollocation::constraintBounds(Eigen::Ref<Eigen::VectorXd> lower,
                                          Eigen::Ref<Eigen::VectorXd> upper) const {
   lower.head(defect_rows_).setZero();
   upper.head(defect_rows_).setZero();
+  const int rows = defect_->rows(), bounded = defect_->boundRows();
+  for (int i = 0; bounded > 0 && i < numIntervals(); ++i) {  // midpoint states, like the knots'
+    lower.segment((i + 1) * rows - bounded, bounded) = problem_.state_bounds.lower;
+    upper.segment((i + 1) * rows - bounded, bounded) = problem_.state_bounds.upper;
+  }
   lower.segment(defect_rows_, initial_rows_) = problem_.initial.b;
   upper.segment(defect_rows_, initial_rows_) = problem_.initial.b;
   lower.segment(defect_rows_ + initial_rows_, final_rows_) = problem_.final.b;
@@ -318,7 +323,10 @@ bool DesignCollocation::hessianValues(const double* z, double sigma, const doubl
 double DesignCollocation::maxDefect(const double* z) {
   Eigen::VectorXd g(num_cons_);
   if (!constraints(z, g.data())) return std::numeric_limits<double>::infinity();
-  return defect_rows_ > 0 ? g.head(defect_rows_).cwiseAbs().maxCoeff() : 0.0;
+  double largest = 0.0;
+  for (int r = 0; r < defect_rows_; ++r)
+    if (isDefectRow(r)) largest = std::max(largest, std::abs(g(r)));
+  return largest;
 }
 
 Eigen::VectorXd DesignCollocation::pack(const Trajectory& traj) const {
@@ -435,9 +443,11 @@ std::string DesignCollocation::constraintLabel(int row, const double* z) const {
     const int rows = defect_->rows(), i = row / rows, block = (row % rows) / nx_, state = row % nx_;
     double t0 = 0.0;
     for (int k = 0; k < i; ++k) t0 += step(z, k);
-    std::string label = "defect of " + states[state] + ", interval " + std::to_string(i) + " (t = " +
-                        seconds(t0) + " to " + seconds(t0 + step(z, i)) + ")";
-    if (rows > nx_) label += ", node " + std::to_string(block + 1) + " of " + std::to_string(s_ - 1);
+    const std::string interval =
+        ", interval " + std::to_string(i) + " (t = " + seconds(t0) + " to " + seconds(t0 + step(z, i)) + ")";
+    if (!isDefectRow(row)) return "midpoint state " + states[state] + interval;
+    std::string label = "defect of " + states[state] + interval;
+    if (rows - defect_->boundRows() > nx_) label += ", node " + std::to_string(block + 1) + " of " + std::to_string(s_ - 1);
     return label;
   }
   row -= defect_rows_;

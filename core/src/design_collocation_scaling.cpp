@@ -37,7 +37,9 @@ bool DesignCollocation::scaleFactors(double& objective, Eigen::Ref<Eigen::Vector
   // the Lobatto rows): a step times one is in x_j's own unit, so the row takes x_j's scale
   // times the typical step. (x_j's scale alone leaves the defects 1/h too large against
   // the boundary rows: 102 iterations for the bat instead of 40.)
-  for (int r = 0; r < defect_rows_; ++r) constraints(r) = step_typical / node_typical(r % nx_);
+  // A bounded midpoint state (CollocationOptions::bound_midpoints) is a state: its scale.
+  for (int r = 0; r < defect_rows_; ++r)
+    constraints(r) = (isDefectRow(r) ? step_typical : 1.0) / node_typical(r % nx_);
   // A boundary row A x = b: the size of A x at the typical magnitudes (a unit row on x_j
   // takes x_j's scale). The duration row: a sum of typical steps.
   int row = defect_rows_;

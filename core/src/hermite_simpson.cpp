@@ -2,8 +2,10 @@
 
 namespace coopt {
 
-HermiteSimpsonDefect::HermiteSimpsonDefect(const Plant& plant)
-    : IntervalDefect(plant, Eigen::Vector2d(0.0, 1.0), plant.numStates()), plant_(plant) {
+HermiteSimpsonDefect::HermiteSimpsonDefect(const Plant& plant, bool bound_midpoints)
+    : IntervalDefect(plant, Eigen::Vector2d(0.0, 1.0), (bound_midpoints ? 2 : 1) * plant.numStates()),
+      plant_(plant),
+      bound_midpoints_(bound_midpoints) {
   weights_ = Eigen::Vector2d(0.5, 0.5);  // unused: runningCost() is Simpson's rule
   c_.setZero(nx_);
   um_.setZero(nu_);
@@ -18,6 +20,7 @@ HermiteSimpsonDefect::HermiteSimpsonDefect(const Plant& plant)
   lhess_.setZero(nx_ + nu_, nx_ + nu_);
   chain_.setZero(jacobianCols(), m);
   nu_w_.setZero(nx_);
+  mu_.setZero(nx_);
   cross_.setZero(jacobianCols());
 }
 
@@ -70,6 +73,10 @@ bool HermiteSimpsonDefect::addDefectHessian(const double* w, const double* p, do
   block.col(ch).segment(s, nx_) += (1.5 / (h * h)) * lam;
   block.row(ch).head(nx_) -= (1.5 / (h * h)) * lam.transpose();
   block.col(ch).head(nx_) -= (1.5 / (h * h)) * lam;
+  if (bound_midpoints_) {  // mu^T c (3.7) for the midpoint rows' multipliers mu
+    mu_ = Eigen::Map<const Eigen::VectorXd>(lambda + nx_, nx_);
+    addStateCurvature(mu_, h, f, block, node_weights);
+  }
   return true;
 }
 
@@ -134,23 +141,26 @@ void HermiteSimpsonDefect::midpoint(const double* w, double h, const NodeDynamic
 bool HermiteSimpsonDefect::evaluate(const double* w, const double* p, double h, const NodeDynamics* f,
                                     Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* jacobian) {
   midpoint(w, h, f, jacobian != nullptr);
+  if (bound_midpoints_) g.tail(nx_) = c_;
   if (!jacobian) {
     plant_.dynamics(c_.data(), um_.data(), p, mid_.f.data());
-    g = mid_.f - cdot_;  // (3.9)
+    g.head(nx_) = mid_.f - cdot_;  // (3.9)
     return mid_.f.allFinite();
   }
   plant_.dynamicsJacobian(c_.data(), um_.data(), p, mid_.f.data(), mid_.jacobian);
-  g = mid_.f - cdot_;  // (3.9)
+  g.head(nx_) = mid_.f - cdot_;  // (3.9)
 
   // dg/dw = f_x dc/dw + f_u du_mid/dw + f_p dp/dw - dcdot/dw.
   const int s = nx_ + nu_, cp = 2 * s;
-  Eigen::MatrixXd& J = *jacobian;
+  jacobian->resize(rows(), jacobianCols());  // a no-op when sized already, as DesignCollocation's is
+  auto J = jacobian->topRows(nx_);
   J.noalias() = mid_.jacobian.leftCols(nx_) * dc_;
   J -= dcdot_;
   const auto fu = mid_.jacobian.middleCols(nx_, nu_);
   J.middleCols(nx_, nu_) += 0.5 * fu;
   J.middleCols(s + nx_, nu_) += 0.5 * fu;
   J.middleCols(cp, np_) += mid_.jacobian.rightCols(np_);
+  if (bound_midpoints_) jacobian->bottomRows(nx_) = dc_;
   return mid_.f.allFinite() && mid_.jacobian.allFinite();
 }
 

@@ -53,9 +53,10 @@ TEST(BoundCheck, SamplesAreCheckedOnBothTrajectories) {
   EXPECT_TRUE(check.passed(1e-5));
 }
 
-study::SolveReport solveBrysonDenham(int knots) {
+study::SolveReport solveBrysonDenham(int knots, bool bound_midpoints = false) {
   CollocationOptions options{knots};
   options.transcription = Transcription::kHermiteSimpson;
+  options.bound_midpoints = bound_midpoints;
   options.quadrature = CostQuadrature::kCollocation;  // Simpson's rule: exact on u^2 here
   return solveWith(testing::brysonDenham(1.0 / 6.0), options);
 }
@@ -85,6 +86,18 @@ TEST(BoundCheck, BrysonDenhamWithAKnotAtTheTouchPointIsExact) {
   ASSERT_TRUE(r.solver.converged()) << r.solver.message;
   EXPECT_NEAR(r.solver.objective, 16.0 / 3.0, 1e-7);
   EXPECT_LT(r.bounds.collocation.relative, 1e-8);
+  EXPECT_TRUE(r.verified);
+}
+
+// The same 80 knots with the midpoints bounded too (CollocationOptions::bound_midpoints):
+// the middle interval's midpoint is t = 1/2, so the cubic can no longer cross there, and
+// the cost comes back to the true optimum from above.
+TEST(BoundCheck, BrysonDenhamWithBoundedMidpointsKeepsItsBound) {
+  const study::SolveReport r = solveBrysonDenham(80, true);
+  ASSERT_TRUE(r.solver.converged()) << r.solver.message;
+  EXPECT_GT(r.solver.objective, 16.0 / 3.0 - 1e-7);
+  EXPECT_NEAR(r.solver.objective, 16.0 / 3.0, 1e-4);
+  EXPECT_LT(r.bounds.collocation.relative, 1e-6) << r.bounds.collocation.what;
   EXPECT_TRUE(r.verified);
 }
 

@@ -44,7 +44,7 @@ TEST(ProblemSettings, EveryEditReadsBackFromItsText) {
   const TrajectoryProblem p = mass_rail::makeProblem();
   const std::vector<ProblemEdit> edits = {
       edit::Knots{11}, edit::SetTranscription{Transcription::kLobatto5}, edit::SetFormulation{ParamFormulation::kAugmented},
-      edit::SetTimeSteps{TimeSteps::kFree}, edit::SetQuadrature{CostQuadrature::kCollocation}, edit::Duration{0.1, 3.0},
+      edit::SetTimeSteps{TimeSteps::kFree}, edit::SetQuadrature{CostQuadrature::kCollocation}, edit::BoundMidpoints{true}, edit::Duration{0.1, 3.0},
       edit::Step{1e-3, 0.5}, edit::Bounds{"mass", 0.1, 0.30000000000000004}, edit::Bounds{"force", -1.0, 1.0 / 3.0},
       edit::Bounds{"q", -std::numeric_limits<double>::infinity(), 2.0}, edit::FixParameter{"mass", 0.7},
       edit::BoundaryValue{edit::kFinal, "v", 0.25}, edit::BoundaryValue{edit::kInitial, "v", std::nullopt},

@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -222,17 +223,20 @@ TEST_P(EveryProblem, PlantHessianMatchesFiniteDifferences) {
 
 // Every transcription in both formulations, with the transcription's own cost quadrature,
 // at the guess and at a random point: constraint Jacobian, objective gradient and the
-// Hessian of the Lagrangian.
+// Hessian of the Lagrangian; Hermite-Simpson with its bounded midpoints too.
 TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) {
   for (const std::string& t : transcriptionNames())
-    for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented}) {
+    for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented})
+      for (bool bound_midpoints : {false, true}) {
+      if (bound_midpoints && parseTranscription(t) != Transcription::kHermiteSimpson) continue;
       CollocationOptions options;
       options.knots = 4;
       options.formulation = f;
       options.transcription = parseTranscription(t);
       options.quadrature = CostQuadrature::kCollocation;
+      options.bound_midpoints = bound_midpoints;
       DesignCollocation nlp(problem(), options);
-      const std::string what = t + ", " + toString(f);
+      const std::string what = t + (bound_midpoints ? " (bounded midpoints), " : ", ") + toString(f);
       testing::expectJacobianMatchesFiniteDifferences(nlp, nlp.initialPoint(), what + " at the guess");
       const Eigen::VectorXd z = testing::randomPointWithin(nlp, 5);
       testing::expectJacobianMatchesFiniteDifferences(nlp, z, what + " random");
@@ -245,12 +249,15 @@ TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) 
 // The library's own checker (coopt/derivative_check.h, `coopt solve --check-derivatives`)
 // passes on every problem, in both formulations and a low- and a high-order transcription.
 TEST_P(EveryProblem, DerivativeCheckPassesAtTheGuess) {
-  for (const auto& [t, f] : {std::pair{Transcription::kHermiteSimpson, ParamFormulation::kShared},
-                             std::pair{Transcription::kLobatto4, ParamFormulation::kAugmented}}) {
+  for (const auto& [t, f, bound_midpoints] :
+       {std::tuple{Transcription::kHermiteSimpson, ParamFormulation::kShared, false},
+        std::tuple{Transcription::kHermiteSimpson, ParamFormulation::kAugmented, true},
+        std::tuple{Transcription::kLobatto4, ParamFormulation::kAugmented, false}}) {
     CollocationOptions options;
     options.knots = 4;
     options.formulation = f;
     options.transcription = t;
+    options.bound_midpoints = bound_midpoints;
     DesignCollocation nlp(problem(), options);
     const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(nlp.numConstraints(), -1.0, 1.0);
     const DerivativeCheck c = checkDerivatives(nlp, nlp.initialPoint(), 1.0, lambda);

@@ -47,6 +47,11 @@ struct CollocationOptions {
   Transcription transcription = Transcription::kHermiteSimpson;
   /// Quadrature rule of the running cost.
   CostQuadrature quadrature = CostQuadrature::kTrapezoid;
+  /// Hermite-Simpson only: also keep each interval's midpoint state c (3.7) within the
+  /// state bounds, a row per state and interval, where the cubic crosses a bound that holds
+  /// at both knots. The other transcriptions need no such rows: lglN's interior nodes are
+  /// variables with the bounds, and the trapezoid's line stays between its knots.
+  bool bound_midpoints = false;
 };
 
 /// Parse "shared"/"augmented", "equal"/"free", "trapezoid"/"collocation", and a name of

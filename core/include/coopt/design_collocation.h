@@ -117,6 +117,9 @@ class DesignCollocation final : public Nlp {
   /// The rows of constraints(): each interval's defects come first, numDefectBlocks() blocks
   /// of transcribedPlant().numStates() rows each; the boundary and duration rows follow.
   int numDefectRows() const { return defect_rows_; }
+  /// Whether row r < numDefectRows() is a defect, rather than a bounded midpoint state
+  /// (CollocationOptions::bound_midpoints), which follows an interval's defects.
+  bool isDefectRow(int r) const { return r % defect_->rows() < defect_->rows() - defect_->boundRows(); }
   int numDefectBlocks() const { return defect_->rows() / nx_; }
   int defectRow(int interval, int block, int state) const {
     return interval * defect_->rows() + block * nx_ + state;

@@ -8,6 +8,8 @@
 //   g    = f(c, (u0 + u1)/2, p) - cdot                           (3.9)
 // The knot values f0, f1 and their Jet Jacobians come in precomputed; only the midpoint
 // calls the plant. The running cost's own quadrature is Simpson's rule with l at (c, u_mid).
+// With bound_midpoints, c itself follows the defects as nx more rows (boundRows()), which
+// DesignCollocation bounds like the states.
 #pragma once
 
 #include "coopt/interval_defect.h"
@@ -16,7 +18,8 @@ namespace coopt {
 
 class HermiteSimpsonDefect final : public IntervalDefect {
  public:
-  explicit HermiteSimpsonDefect(const Plant& plant);
+  explicit HermiteSimpsonDefect(const Plant& plant, bool bound_midpoints = false);
+  int boundRows() const override { return bound_midpoints_ ? nx_ : 0; }
 
   /// w = [x0 u0 x1 u1]; Jacobian columns [x0 u0 x1 u1 | p | h].
   bool evaluate(const double* w, const double* p, double h, const NodeDynamics* f,
@@ -57,7 +60,8 @@ class HermiteSimpsonDefect final : public IntervalDefect {
                          Eigen::Ref<Eigen::MatrixXd> block, Eigen::VectorXd* node_weights);
 
   const Plant& plant_;
-  Eigen::VectorXd c_, um_, cdot_, cost_grad_;
+  bool bound_midpoints_;
+  Eigen::VectorXd c_, um_, cdot_, cost_grad_, mu_;
   NodeDynamics mid_;
   Eigen::MatrixXd dc_, dcdot_;
   Eigen::MatrixXd jm_, hm_, lhess_, chain_;  // second-derivative workspace

@@ -44,6 +44,9 @@ class IntervalDefect {
   const Eigen::VectorXd& nodes() const { return tau_; }
   int numNodes() const { return static_cast<int>(tau_.size()); }
   int rows() const { return rows_; }
+  /// The last boundRows() of rows() are no defects but values the state bounds apply to
+  /// (HermiteSimpsonDefect's midpoint states); the dynamics rows come first.
+  virtual int boundRows() const { return 0; }
   /// Columns of an interval Jacobian: [x_0 u_0 ... x_{s-1} u_{s-1} | p | h].
   int jacobianCols() const { return numNodes() * (nx_ + nu_) + np_ + 1; }
 
@@ -93,6 +96,8 @@ class IntervalDefect {
 };
 
 /// The defect of the given transcription for this plant.
-std::unique_ptr<IntervalDefect> makeIntervalDefect(Transcription transcription, const Plant& plant);
+/// bound_midpoints: CollocationOptions::bound_midpoints (Hermite-Simpson only).
+std::unique_ptr<IntervalDefect> makeIntervalDefect(Transcription transcription, const Plant& plant,
+                                                   bool bound_midpoints = false);
 
 }  // namespace coopt

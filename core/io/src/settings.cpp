@@ -153,7 +153,7 @@ std::vector<Setting> parseConfig(const std::string& text, const std::string& pat
 std::vector<std::string> settingKeys(const TrajectoryProblem& p) {
   if (!p.plant) return {};
   std::vector<std::string> keys = {"knots", "transcription", "formulation", "time_steps", "quadrature",
-                                   "duration", "step"};
+                                   "bound_midpoints", "duration", "step"};
   const std::vector<std::string> states = p.plant->stateNames(), inputs = p.plant->inputNames(),
                                  params = p.plant->paramNames();
   for (const auto* names : {&states, &inputs, &params})
@@ -177,6 +177,10 @@ ProblemEdit parseEdit(const Setting& setting, const TrajectoryProblem& p) {
     if (key == "formulation") return edit::SetFormulation{parseFormulation(value)};
     if (key == "time_steps") return edit::SetTimeSteps{parseTimeSteps(value)};
     if (key == "quadrature") return edit::SetQuadrature{parseQuadrature(value)};
+    if (key == "bound_midpoints") {
+      if (value != "yes" && value != "no") bad(key, "expected yes or no, got '" + value + "'");
+      return edit::BoundMidpoints{value == "yes"};
+    }
     if (key == "duration") {
       const auto [lo, hi] = toRange(key, value);
       return edit::Duration{lo, hi};
@@ -240,6 +244,9 @@ struct TextOf {
   std::string operator()(const edit::SetFormulation& e) const { return "formulation=" + toString(e.formulation); }
   std::string operator()(const edit::SetTimeSteps& e) const { return "time_steps=" + toString(e.time_steps); }
   std::string operator()(const edit::SetQuadrature& e) const { return "quadrature=" + toString(e.quadrature); }
+  std::string operator()(const edit::BoundMidpoints& e) const {
+    return std::string("bound_midpoints=") + (e.on ? "yes" : "no");
+  }
   std::string operator()(const edit::Duration& e) const { return "duration=" + range(e.lower, e.upper); }
   std::string operator()(const edit::Step& e) const { return "step=" + range(e.lower, e.upper); }
   std::string operator()(const edit::Bounds& e) const { return "bounds." + e.name + "=" + range(e.lower, e.upper); }

@@ -93,7 +93,8 @@ json toJson(const SolveReport& s) {
                       {"transcription", toString(s.options.transcription)},
                       {"formulation", toString(s.options.formulation)},
                       {"time_steps", toString(s.options.time_steps)},
-                      {"quadrature", toString(s.options.quadrature)}};
+                      {"quadrature", toString(s.options.quadrature)},
+                      {"bound_midpoints", s.options.bound_midpoints}};
   j["solver"] = {{"iterations", s.solver.iterations},
                  {"objective_evaluations", s.solver.objective_evaluations},
                  {"gradient_evaluations", s.solver.gradient_evaluations},

@@ -68,6 +68,7 @@ struct Applier {
   void operator()(const edit::SetFormulation& e) const { c.formulation = e.formulation; }
   void operator()(const edit::SetTimeSteps& e) const { c.time_steps = e.time_steps; }
   void operator()(const edit::SetQuadrature& e) const { c.quadrature = e.quadrature; }
+  void operator()(const edit::BoundMidpoints& e) const { c.bound_midpoints = e.on; }
   void operator()(const edit::Duration& e) const {
     checkRange("duration", e.lower, e.upper);
     s.problem.min_duration = e.lower, s.problem.max_duration = e.upper;

@@ -30,6 +30,7 @@ struct SetTranscription { Transcription transcription; };
 struct SetFormulation { ParamFormulation formulation; };
 struct SetTimeSteps { TimeSteps time_steps; };
 struct SetQuadrature { CostQuadrature quadrature; };
+struct BoundMidpoints { bool on = true; };               ///< CollocationOptions::bound_midpoints
 struct Duration { double lower = 0.0, upper = 0.0; };    ///< bounds on t_f (s)
 struct Step { double lower = 0.0, upper = 0.0; };        ///< bounds on each free step (s)
 /// Bounds on a state, input or design parameter, by name (SI; infinities allowed).
@@ -46,7 +47,7 @@ struct IpoptOption { std::string name, value; };
 }  // namespace edit
 
 using ProblemEdit = std::variant<edit::Knots, edit::SetTranscription, edit::SetFormulation, edit::SetTimeSteps,
-                                 edit::SetQuadrature, edit::Duration, edit::Step, edit::Bounds, edit::FixParameter,
+                                 edit::SetQuadrature, edit::BoundMidpoints, edit::Duration, edit::Step, edit::Bounds, edit::FixParameter,
                                  edit::BoundaryValue, edit::IpoptOption>;
 
 /// Applies one edit. Throws std::invalid_argument naming what is wrong (no such name, a
