@@ -73,7 +73,8 @@ void describeProblem(std::ostream& out, const TrajectoryProblem& p) {
       << " parameters, " << toString(p.defaults.time_steps) << " steps, "
       << toString(p.defaults.quadrature) << " quadrature\n";
   out << "verification: " << states[p.headline_state] << " within " << number(p.headline_tolerance)
-      << " " << p.headline_unit << " of the re-simulation\n";
+      << " " << p.headline_unit << " of the re-simulation; bounds kept to 1e-08 at the nodes and to "
+      << number(p.bound_tolerance) << " between them, of each typical magnitude\n";
   out << "settings (--set KEY=VALUE):";
   for (const std::string& key : io::settingKeys(p)) out << " " << key;
   out << "\n";
