@@ -12,10 +12,18 @@ add_library(coopt_example_pendulum MODULE ${PROJECT_SOURCE_DIR}/examples/pendulu
 target_link_libraries(coopt_example_pendulum PRIVATE coopt::core coopt_warnings)
 add_dependencies(coopt_tests coopt_example_pendulum)
 target_compile_definitions(coopt_tests PRIVATE COOPT_EXAMPLE_PLUGIN="$<TARGET_FILE:coopt_example_pendulum>")
-# Labels: unit (the GoogleTest cases), cli (the command line end to end), example (the
-# out-of-tree programs against an installed copy), figures (the Python plots and Chromium).
-# `ctest -L unit` runs a subset.
-gtest_discover_tests(coopt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS unit)
+# Labels: unit (the GoogleTest cases), resolves (the GoogleTest cases that re-solve the bat
+# again and again: its sensitivities against finite-difference re-solves, one formulation
+# against the other; 3.5 of the sanitizer suite's 7 minutes, on code every other bat solve
+# runs too), cli (the command line end to end), example (the out-of-tree programs against
+# an installed copy), figures (the Python plots and Chromium). `ctest -L unit` runs a
+# subset; .ci/sanitize leaves out resolves and figures. (A list of labels does not survive
+# gtest_discover_tests's PROPERTIES in CMake 3.25, hence one label each.)
+set(COOPT_RESOLVE_TESTS "BatSensitivity.*:BatPerch.AugmentedFormulationAgreesWithShared")
+gtest_discover_tests(coopt_tests TEST_FILTER "-${COOPT_RESOLVE_TESTS}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 900 LABELS unit)
+gtest_discover_tests(coopt_tests TEST_FILTER "${COOPT_RESOLVE_TESTS}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 900 LABELS resolves)
 
 # The command line, end to end: exit codes and files.
 add_test(NAME cli.runs COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coopt>
