@@ -14,7 +14,11 @@
 // Pitfalls:
 //  1. H must be symmetric positive definite at the value; an indefinite H gives a
 //     non-finite or wrong x, as Eigen's LLT does (its info() is not checked here).
-//  2. Only the lower triangle of H's values is factorised, but its derivatives are read
+//  2. With T = coopt::DependencyTracer (dependency_tracer.h) it gives the structure of
+//     the same formulas: H^-1 is dense in general, so every x_i depends on every entry of
+//     H and r; x is linear in r, so its second derivatives pair H's inputs with H's and
+//     r's, and add H'' and r'' (never r' with r').
+//  3. Only the lower triangle of H's values is factorised, but its derivatives are read
 //     in full: H must be symmetric in its derivatives too (mirror the triangles).
 #pragma once
 
@@ -24,6 +28,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "coopt/dependency_tracer.h"
 #include "coopt/hessian_jet.h"
 
 namespace coopt {
@@ -99,6 +104,20 @@ Eigen::Matrix<HessianJet<N>, n, 1> solveSpd(const Eigen::Matrix<HessianJet<N>, n
     for (int m = 1; m < n; ++m) x(i).h += Hinv(i, m) * S[m];
   }
   return x;
+}
+
+template <int n, int N>
+Eigen::Matrix<DependencyTracer<N>, n, 1> solveSpd(const Eigen::Matrix<DependencyTracer<N>, n, n>& H,
+                                                 const Eigen::Matrix<DependencyTracer<N>, n, 1>& r) {
+  // x'' = H^-1 (r'' - H'' x - H' x'^T - x' H'^T): pitfall 2.
+  DependencyTracer<N> h, all;
+  for (int i = 0; i < n * n; ++i) h += H(i);  // a sum: the union of H's sets, no pairs added
+  all = h;
+  for (int i = 0; i < n; ++i) all += r(i);
+  const DependencyTracer<N> x = all + h * all;  // the pairs of H' with x' (h * all), first of all
+  Eigen::Matrix<DependencyTracer<N>, n, 1> out;
+  for (int i = 0; i < n; ++i) out(i) = x;
+  return out;
 }
 
 }  // namespace coopt
