@@ -47,4 +47,16 @@ void AugmentedPlant::dynamicsHessian(const double* y, const double* u, const dou
   detail::rotateRows(hessian, nx_, nx_ + nu_, n);
 }
 
+DerivativePattern AugmentedPlant::dynamicsPattern() const {
+  const DerivativePattern base = base_->dynamicsPattern();
+  const int n = nx_ + nu_ + np_;
+  DerivativePattern out{DerivativePattern::Mask::Zero(nx_ + np_, n), base.hessian};
+  out.jacobian.topRows(nx_) = base.jacobian;
+  auto top = out.jacobian.topRows(nx_);
+  detail::rotateColumns(top, nx_, nx_ + nu_, n);
+  detail::rotateColumns(out.hessian, nx_, nx_ + nu_, n);
+  detail::rotateRows(out.hessian, nx_, nx_ + nu_, n);
+  return out;
+}
+
 }  // namespace coopt

@@ -32,6 +32,18 @@ class PaddedRunningCost final : public RunningCost {
     detail::rotateColumns(hess, nx, nx + nu, n);
     detail::rotateRows(hess, nx, nx + nu, n);
   }
+  // The base's pattern moved the same way; alpha's entries are empty.
+  DerivativePattern pattern() const override {
+    const int nx = base_->numStates(), nu = base_->numInputs(), n = nx + nu + extra_;
+    const DerivativePattern base = base_->pattern();
+    DerivativePattern out{DerivativePattern::Mask::Zero(1, n), DerivativePattern::Mask::Zero(n, n)};
+    out.jacobian.leftCols(nx + nu) = base.jacobian;
+    out.hessian.topLeftCorner(nx + nu, nx + nu) = base.hessian;
+    detail::rotateColumns(out.jacobian, nx, nx + nu, n);
+    detail::rotateColumns(out.hessian, nx, nx + nu, n);
+    detail::rotateRows(out.hessian, nx, nx + nu, n);
+    return out;
+  }
 
  private:
   std::shared_ptr<const RunningCost> base_;
@@ -52,6 +64,14 @@ class PaddedFinalCost final : public FinalCost {
     const int nx = base_->numStates();
     hess.setZero();
     base_->hessian(y, hess.topLeftCorner(nx, nx));
+  }
+  DerivativePattern pattern() const override {
+    const int nx = base_->numStates(), n = nx + extra_;
+    const DerivativePattern base = base_->pattern();
+    DerivativePattern out{DerivativePattern::Mask::Zero(1, n), DerivativePattern::Mask::Zero(n, n)};
+    out.jacobian.leftCols(nx) = base.jacobian;
+    out.hessian.topLeftCorner(nx, nx) = base.hessian;
+    return out;
   }
 
  private:

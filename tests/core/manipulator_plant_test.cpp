@@ -128,6 +128,49 @@ TEST(ManipulatorPlant, DetectsEachFunctionsArguments) {
   EXPECT_EQ(indices(plant.inputForceArguments()), (std::vector<int>{2, 6, 7}));  // [x u p]
 }
 
+// The active arguments are traced from the code (active_arguments.h): found whatever the
+// point, and a branch on an argument makes the function depend on all of them. Here the
+// cable's moment arm switches at q2 = 1.5, a value sampling at points in [-1.7, 1.7] could
+// miss on either side; the adapters still agree on both sides.
+struct SwitchedCableArm : CartArm<true> {
+  template <typename T>
+  void inputForces(const T* q, const T*, const T* u, const T*, Eigen::Matrix<T, 3, 1>& tau) const {
+    tau(0) = u[0];
+    tau(1) = T(0.0);
+    tau(2) = q[2] > 1.5 ? 0.02 * q[2] * u[1] : 0.05 * u[1];
+  }
+  template <typename T>
+  void operator()(const T* x, const T* u, const T* p, T* xdot) const {
+    manipulatorDynamics(*this, x, u, p, xdot);
+  }
+};
+
+TEST(ManipulatorPlant, ABranchMakesAFunctionDependOnAllItsArguments) {
+  const ManipulatorPlant<SwitchedCableArm> plant;
+  EXPECT_EQ(plant.inputForceArguments().count, 9);
+  EXPECT_EQ(plant.massMatrixArguments().count, 3);  // unchanged: H does not branch
+  EXPECT_TRUE(plant.dynamicsPattern().hessian.all());
+  expectAdaptersAgree<SwitchedCableArm>();
+}
+
+// dynamicsPattern() traces the composed dynamics: for this arm it is exactly the non-zeros
+// of the exact derivatives at a random point (the top rows are qd: the identity).
+TEST(ManipulatorPlant, PatternIsTheStructureOfTheComposedDynamics) {
+  const ManipulatorPlant<CartArm<true>> plant;
+  const DerivativePattern pattern = plant.dynamicsPattern();
+  const std::array<double, 6> x = {0.3, -0.4, 0.9, 0.2, -0.7, 0.5};
+  const std::array<double, 2> u = {0.6, -1.1};
+  const std::array<double, 1> p = {0.8};
+  const std::array<double, 6> w = {0.3, -0.2, 0.7, 1.1, -0.6, 0.4};
+  std::array<double, 6> f;
+  Eigen::MatrixXd J(6, 9), G(9, 9);
+  plant.dynamicsJacobian(x.data(), u.data(), p.data(), f.data(), J);
+  plant.dynamicsHessian(x.data(), u.data(), p.data(), w.data(), G);
+  EXPECT_TRUE((pattern.jacobian == (J.array() != 0.0)).all()) << pattern.jacobian << "\n\n" << J;
+  EXPECT_TRUE((pattern.hessian == (G.array() != 0.0)).all()) << pattern.hessian << "\n\n" << G;
+  EXPECT_FALSE(pattern.jacobian.col(0).any());  // the cart's position enters nothing
+}
+
 // An indefinite mass matrix has no dynamics: every value is NaN, so the collocation's
 // finiteness check reports it, instead of a number from a failed factorisation.
 TEST(ManipulatorPlant, IndefiniteMassMatrixGivesNaN) {

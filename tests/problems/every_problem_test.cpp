@@ -168,6 +168,70 @@ void expectSecondDerivativesMatch(const TrajectoryProblem& p, const std::string&
   }
 }
 
+// The patterns the collocation's sparsity is built from (Plant::dynamicsPattern and the
+// costs' pattern(), traced from their code) against the non-zeros of the exact derivatives
+// at random points within the bounds with random weights: a check of the tracer, not a
+// source of the patterns.
+void expectPatternsCoverTheNonZeros(const TrajectoryProblem& p, const std::string& what) {
+  const Plant& plant = *p.plant;
+  const int nx = plant.numStates(), nu = plant.numInputs(), np = plant.numParams(), n = nx + nu + np;
+  const DerivativePattern pattern = plant.dynamicsPattern();
+  ASSERT_EQ(pattern.jacobian.rows(), nx);
+  ASSERT_EQ(pattern.jacobian.cols(), n);
+  ASSERT_EQ(pattern.hessian.rows(), n);
+  ASSERT_EQ(pattern.hessian.cols(), n);
+  EXPECT_TRUE((pattern.hessian == pattern.hessian.transpose()).all()) << what;
+  Eigen::VectorXd lo(n), hi(n);
+  lo << p.state_bounds.lower, p.input_bounds.lower, p.param_bounds.lower;
+  hi << p.state_bounds.upper, p.input_bounds.upper, p.param_bounds.upper;
+  std::mt19937 rng(19);
+  const auto expectCovered = [&](const Eigen::MatrixXd& values, const DerivativePattern::Mask& mask, const std::string& of) {
+    for (Eigen::Index r = 0; r < values.rows(); ++r)
+      for (Eigen::Index c = 0; c < values.cols(); ++c)
+        if (values(r, c) != 0.0) {
+          EXPECT_TRUE(mask(r, c)) << what << ", " << of << " (" << r << ", " << c << ") = " << values(r, c);
+        }
+  };
+  for (int trial = 0; trial < 4; ++trial) {
+    Eigen::VectorXd w(n), c(nx);
+    for (Eigen::Index i = 0; i < n; ++i) w(i) = within(lo(i), hi(i), rng);
+    for (Eigen::Index r = 0; r < nx; ++r) c(r) = within(-1.0, 1.0, rng);
+    Eigen::VectorXd f(nx);
+    Eigen::MatrixXd J(nx, n), H(n, n);
+    plant.dynamicsJacobian(w.data(), w.data() + nx, w.data() + nx + nu, f.data(), J);
+    plant.dynamicsHessian(w.data(), w.data() + nx, w.data() + nx + nu, c.data(), H);
+    expectCovered(J, pattern.jacobian, "plant Jacobian");
+    expectCovered(H, pattern.hessian, "plant Hessian");
+    if (p.running_cost) {
+      const DerivativePattern l = p.running_cost->pattern();
+      Eigen::VectorXd g(nx + nu);
+      Eigen::MatrixXd Hl(nx + nu, nx + nu);
+      p.running_cost->gradient(w.data(), w.data() + nx, g);
+      p.running_cost->hessian(w.data(), w.data() + nx, Hl);
+      expectCovered(g.transpose(), l.jacobian, "running cost gradient");
+      expectCovered(Hl, l.hessian, "running cost Hessian");
+    }
+    if (p.final_cost) {
+      const DerivativePattern jf = p.final_cost->pattern();
+      Eigen::VectorXd g(nx);
+      Eigen::MatrixXd Hf(nx, nx);
+      p.final_cost->gradient(w.data(), g);
+      p.final_cost->hessian(w.data(), Hf);
+      expectCovered(g.transpose(), jf.jacobian, "final cost gradient");
+      expectCovered(Hf, jf.hessian, "final cost Hessian");
+    }
+  }
+}
+
+TEST_P(EveryProblem, DerivativePatternsCoverTheNonZeros) {
+  const TrajectoryProblem p = problem();
+  // Every built-in plant traces (no branch on its arguments), so none is left dense.
+  const DerivativePattern pattern = p.plant->dynamicsPattern();
+  EXPECT_FALSE(pattern.jacobian.all() && pattern.hessian.all()) << "dense: did the trace meet a branch?";
+  expectPatternsCoverTheNonZeros(p, "as stated");
+  expectPatternsCoverTheNonZeros(augmentProblem(p), "augmented");
+}
+
 // The problem as stated, and augmented: AugmentedPlant over its plant and the padded costs.
 // A plant's model constants (coopt/model_constants.h), made parameters for the sensitivity
 // report: the same dynamics and Jacobian at the plant's own values, and Jet derivatives in

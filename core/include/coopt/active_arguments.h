@@ -13,22 +13,19 @@
 //   const ActiveArguments<9> active = detectActiveArguments<9>(fn);
 //   withPaddedWidth<9>(active.count, [&](auto width) { constexpr int W = width(); ... });
 //
-// Pitfalls:
-//  1. Detection evaluates exact Jet derivatives at a few fixed pseudo-random points and
-//     keeps every argument whose derivative is non-zero (or not finite) at any of them. A
-//     dependence that a branch switches on only elsewhere (if (q > 2) ...) is missed: a
-//     function with such branches must not be used with an adapter that detects.
-//  2. The points are in [-1.7, 1.7] and avoid 0; a function that is undefined there for
-//     every argument (log of a negative mass, say) is taken to depend on everything,
-//     which is correct but slower.
+// Detection evaluates fn once on coopt::DependencyTracer (dependency_tracer.h), which
+// records what each output depends on through every operation, so a dependence is found
+// whatever point the solve later visits: nothing is sampled.
+//
+// Pitfall: a function that branches on an argument (if (q > 2), a comparison, isfinite)
+// cannot be traced, and is taken to depend on all its arguments: correct, but wider Jets.
+// fmax, fmin and abs trace (both sides are taken).
 #pragma once
 
 #include <array>
-#include <cmath>
-#include <random>
 #include <type_traits>
 
-#include <ceres/jet.h>
+#include "coopt/dependency_tracer.h"
 
 namespace coopt {
 
@@ -42,22 +39,19 @@ struct ActiveArguments {
 /// Smallest multiple of 4 that holds count directions (at least 4).
 constexpr int paddedWidth(int count) { return count <= 4 ? 4 : 4 * ((count + 3) / 4); }
 
-/// fn(args) for args of kArgs ceres::Jet<double, kArgs>, returning an Eigen matrix of
-/// them; see pitfalls 1 and 2.
+/// fn(args) for args of kArgs DependencyTracer<kArgs>, returning an Eigen matrix of them:
+/// the arguments any of its entries depends on (all of them if fn branches; see the pitfall).
 template <int kArgs, typename Fn>
 ActiveArguments<kArgs> detectActiveArguments(const Fn& fn) {
-  using Jet = ceres::Jet<double, kArgs>;
-  std::array<bool, kArgs> depends{};
-  std::mt19937 rng(20261215);
-  std::uniform_real_distribution<double> magnitude(0.3, 1.7);
-  for (int point = 0; point < 3; ++point) {
-    std::array<Jet, kArgs> args;
-    for (int i = 0; i < kArgs; ++i)
-      args[i] = Jet((rng() % 2 == 0 ? 1.0 : -1.0) * magnitude(rng), i);
+  using Tracer = DependencyTracer<kArgs>;
+  std::bitset<kArgs> depends;
+  try {
+    std::array<Tracer, kArgs> args;
+    for (int i = 0; i < kArgs; ++i) args[i] = Tracer::input(i);
     const auto out = fn(args.data());
-    for (int r = 0; r < out.size(); ++r)
-      for (int i = 0; i < kArgs; ++i)
-        if (out(r).v(i) != 0.0) depends[i] = true;  // NaN compares unequal: kept
+    for (Eigen::Index r = 0; r < out.size(); ++r) depends |= out(r).first;
+  } catch (const BranchOnTracedValue&) {
+    depends.set();
   }
   ActiveArguments<kArgs> active;
   for (int i = 0; i < kArgs; ++i)

@@ -23,6 +23,7 @@
 
 #include <ceres/jet.h>
 
+#include "coopt/dependency_tracer.h"
 #include "coopt/functor_plant.h"
 #include "coopt/hessian_jet.h"
 
@@ -34,7 +35,7 @@ template <typename Functor>
 std::shared_ptr<const Plant> plantWithConstantsAsParameters(const Functor& functor);
 
 /// kHessian = false leaves the second derivatives out: dynamicsHessian() fills NaN, which a
-/// DesignCollocation reads as "cannot be evaluated" (it then keeps its patterns whole). For
+/// DesignCollocation reads as "cannot be evaluated". For
 /// wide plants differentiated once, like the sensitivity report's, whose HessianJets would
 /// not fit on the stack.
 template <typename Functor, bool kHessian = true>
@@ -80,6 +81,13 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
     } else {
       weightedHessian(x, u, p, weights, hessian);
     }
+  }
+
+  /// Traced from the functor (dependency_tracer.h); dense if it branches on its arguments.
+  DerivativePattern dynamicsPattern() const override {
+    return tracePattern<kWidth>(kStates, [this](const auto* w, auto* xdot) {
+      functor_(w, w + kStates, w + kStates + kInputs, xdot);
+    });
   }
 
   std::shared_ptr<const Plant> withConstantValues(const Eigen::VectorXd& values) const override {

@@ -16,6 +16,8 @@
 #include <ceres/jet.h>
 #include <Eigen/Core>
 
+#include "coopt/dependency_tracer.h"
+#include "coopt/derivative_pattern.h"
 #include "coopt/hessian_jet.h"
 
 namespace coopt {
@@ -30,6 +32,9 @@ class RunningCost {
   virtual double gradient(const double* x, const double* u, Eigen::Ref<Eigen::VectorXd> grad) const = 0;
   /// The Hessian d^2 l / d[x; u]^2, symmetric, (numStates() + numInputs()) square, sized by the caller.
   virtual void hessian(const double* x, const double* u, Eigen::Ref<Eigen::MatrixXd> hess) const = 0;
+  /// Which gradient (1 x (numStates() + numInputs())) and Hessian entries may be non-zero
+  /// anywhere (derivative_pattern.h); dense unless the cost can tell.
+  virtual DerivativePattern pattern() const { return DerivativePattern::dense(1, numStates() + numInputs()); }
 };
 
 class FinalCost {
@@ -40,6 +45,8 @@ class FinalCost {
   virtual double gradient(const double* x, Eigen::Ref<Eigen::VectorXd> grad) const = 0;
   /// The Hessian d^2 J_f / dx^2, symmetric, numStates() square, sized by the caller.
   virtual void hessian(const double* x, Eigen::Ref<Eigen::MatrixXd> hess) const = 0;
+  /// As RunningCost::pattern(), over x.
+  virtual DerivativePattern pattern() const { return DerivativePattern::dense(1, numStates()); }
 };
 
 template <typename Functor>
@@ -66,6 +73,10 @@ class AutoDiffRunningCost final : public RunningCost {
     for (int i = 0; i < kInputs; ++i) z[kStates + i] = HJet(u[i], kStates + i);
     hess = f_(z.data(), z.data() + kStates).h;
   }
+  /// Traced from the functor (dependency_tracer.h); dense if it branches.
+  DerivativePattern pattern() const override {
+    return tracePattern<kStates + kInputs>(1, [this](const auto* z, auto* l) { *l = f_(z, z + kStates); });
+  }
 
  private:
   Functor f_;
@@ -91,6 +102,10 @@ class AutoDiffFinalCost final : public FinalCost {
     std::array<HJet, kStates> z;
     for (int i = 0; i < kStates; ++i) z[i] = HJet(x[i], i);
     hess = f_(z.data()).h;
+  }
+  /// Traced from the functor (dependency_tracer.h); dense if it branches.
+  DerivativePattern pattern() const override {
+    return tracePattern<kStates>(1, [this](const auto* z, auto* j) { *j = f_(z); });
   }
 
  private:

@@ -30,8 +30,9 @@
 //
 // Pitfalls:
 //  1. Everything in AutoDiffPlant's pitfalls (plant.h) applies to the three functions.
-//  2. The active arguments are detected at construction from derivatives at a few points
-//     (active_arguments.h, pitfall 1): no branch may switch a dependence on or off.
+//  2. The active arguments, and dynamicsPattern(), are traced at construction from the
+//     three functions' code (active_arguments.h, dependency_tracer.h): a function that
+//     branches on an argument is taken to depend on all of them (dense, never sampled).
 //  3. H's values must be symmetric: only its lower triangle is factorised.
 #pragma once
 
@@ -118,6 +119,14 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
     jacobian.setZero();
     for (int i = 0; i < kDof; ++i) jacobian(i, kDof + i) = 1.0;
     jacobian.bottomRows(kDof) = A;
+  }
+
+  /// The structure of manipulatorDynamics, traced (dependency_tracer.h): the same H, N
+  /// and tau code, the solve with H through solveSpd's tracer overload.
+  DerivativePattern dynamicsPattern() const override {
+    return tracePattern<kWidth>(kStates, [this](const auto* w, auto* xdot) {
+      manipulatorDynamics(functor_, w, w + kStates, w + kStates + kInputs, xdot);
+    });
   }
 
   // The report differentiates the composed first-order form once, so plain forward mode

@@ -41,6 +41,8 @@
 
 #include <Eigen/Core>
 
+#include "coopt/derivative_pattern.h"
+
 namespace coopt {
 
 class Plant {
@@ -68,6 +70,12 @@ class Plant {
   /// derivatives the exact Hessian of the Lagrangian is built from.
   virtual void dynamicsHessian(const double* x, const double* u, const double* p,
                                const double* weights, Eigen::Ref<Eigen::MatrixXd> hessian) const = 0;
+
+  /// Which entries of dynamicsJacobian() (numStates() x jacobianCols()) and of
+  /// dynamicsHessian() (for any weights) may be non-zero anywhere: the collocation's
+  /// sparsity is built from it. The adapters trace their templated code
+  /// (dependency_tracer.h); a plant that cannot say keeps this default, dense.
+  virtual DerivativePattern dynamicsPattern() const { return DerivativePattern::dense(numStates(), jacobianCols()); }
 
   /// Fixed model constants (not design parameters) the plant can differentiate through,
   /// for the sensitivity report's dJ*/dc (coopt/model_constants.h); none by default.
