@@ -14,6 +14,7 @@ coopt_add_library(coopt_core core SOURCES
   src/design_sensitivity.cpp
   src/design_collocation_scaling.cpp
   src/design_collocation_patterns.cpp
+  src/generic_stand_ins.cpp
   src/hermite_simpson.cpp
   src/interval_defect.cpp
   src/lobatto_defect.cpp

@@ -24,8 +24,13 @@ TrajectoryProblem transcribe(const TrajectoryProblem& problem, const Collocation
 
 }  // namespace
 
-DesignCollocation::DesignCollocation(const TrajectoryProblem& problem,
-                                     const CollocationOptions& options)
+DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options)
+    : DesignCollocation(problem, options, PatternsLater()) {
+  derivePatterns();  // design_collocation_patterns.cpp
+}
+
+DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options,
+                                     PatternsLater)
     : problem_(transcribe(problem, options)),
       original_(problem),
       options_(options),
@@ -55,17 +60,12 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem,
   final_grad_.setZero(nx_);
   for (int r = 0; r < defect_->rows(); ++r)  // dense until the structural zeros are known
     for (int c = 0; c < defect_->jacobianCols(); ++c) interval_jacobian_entries_.emplace_back(r, c);
-  buildJacobianPattern();
   hess_block_.assign(numIntervals(), Eigen::MatrixXd::Zero(defect_->jacobianCols(), defect_->jacobianCols()));
   node_weight_.assign(nodes_, Eigen::VectorXd::Zero(nx_));
   node_cost_weight_.assign(nodes_, 0.0);
   node_hessian_.setZero(plant_->jacobianCols(), plant_->jacobianCols());
   cost_hessian_.setZero(stride(), stride());
   final_hessian_.setZero(nx_, nx_);
-  buildHessianPattern(std::vector<Eigen::MatrixXd>());  // dense blocks, to evaluate with
-  buildHessianPattern(findStructuralZeros());
-  buildJacobianPattern();
-  node_jacobian_evals_ = 0;  // count the caller's evaluations, not the pattern's
 }
 
 double DesignCollocation::step(const double* z, int interval) const {

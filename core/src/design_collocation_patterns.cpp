@@ -3,26 +3,14 @@
 // entries structurally zero (the bat's trunk position enters no second derivative: 42 % of
 // the Hessian's entries, and 21 % of the Jacobian's), and every stored zero costs the linear
 // solver time at each factorisation.
-#include <cmath>
+#include <memory>
 #include <random>
 #include <unordered_map>
 
 #include "coopt/design_collocation.h"
+#include "generic_stand_ins.h"
 
 namespace coopt {
-namespace {
-
-// A point of [lo, hi] away from its ends, or within 1 of a finite end, or in [-1, 1].
-double somewhereWithin(double lo, double hi, std::mt19937& rng) {
-  const double t = std::uniform_real_distribution<double>(0.1, 0.9)(rng);
-  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
-  if (has_lo && has_hi) return lo + t * (hi - lo);
-  if (has_lo) return lo + t;
-  if (has_hi) return hi - t;
-  return 2.0 * t - 1.0;
-}
-
-}  // namespace
 
 void DesignCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep) {
   // Interval i's block has the columns [its nodes | p | its step], ascending in z, so its
@@ -55,41 +43,57 @@ void DesignCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& 
   }
 }
 
-// The structural non-zeros: every entry of an interval Jacobian (in any interval) and of
-// each interval's Hessian block that is non-zero at a pseudo-random point within the
-// bounds, with random multipliers and sigma = 1. An entry that is not structurally zero
-// vanishes at a random point only by exact cancellation; a branch in a plant that switches
-// a dependence on elsewhere would be missed (the same caveat as active_arguments.h). One
-// point costs one Hessian and one Jacobian evaluation at set-up (4 ms of the bat's 8 ms at
-// 81 knots). When no point tried gives finite values, both patterns stay dense.
-std::vector<Eigen::MatrixXd> DesignCollocation::findStructuralZeros() {
-  Eigen::VectorXd lo(num_vars_), hi(num_vars_), z(num_vars_), lambda(num_cons_);
-  variableBounds(lo, hi);
-  std::vector<double> values(hess_rows_.size());
-  std::mt19937 rng(20261215);
-  std::normal_distribution<double> normal;
-  for (int attempt = 0; attempt < 6; ++attempt) {
-    for (int k = 0; k < num_vars_; ++k) z(k) = somewhereWithin(lo(k), hi(k), rng);
-    for (int r = 0; r < num_cons_; ++r) lambda(r) = normal(rng);
-    if (!hessianValues(z.data(), 1.0, lambda.data(), values.data())) continue;
-    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(defect_->rows(), defect_->jacobianCols());
-    bool finite = true;
-    for (int i = 0; i < numIntervals() && finite; ++i) {
-      finite = defect_->evaluate(z.data() + nodeOffset(firstNode(i)), params(z.data()), step(z.data(), i),
-                                 &node_[firstNode(i)], interval_defect_, &interval_jacobian_) &&
-               interval_jacobian_.allFinite();
-      jacobian += interval_jacobian_.cwiseAbs();
+// The structural non-zeros, from patterns proven for every point (Plant::dynamicsPattern
+// and the costs' pattern(), traced from their templated code: dependency_tracer.h), never
+// from values at a sample point, where a branch switched off would hide an entry. The
+// transcription's chain rule is composed by running it on stand-ins with those patterns and
+// generic values (generic_stand_ins.h says why that is exact): a DesignCollocation over the
+// same problem with GenericPlant and generic costs, at two independent generic points with
+// generic multipliers, the union of the blocks' non-zeros kept. The stand-ins ignore the
+// bounds, so nothing here depends on where in them the solve will go.
+void DesignCollocation::derivePatterns() {
+  TrajectoryProblem generic = original_;
+  generic.plant = std::make_shared<detail::GenericPlant>(*original_.plant);
+  if (original_.running_cost) generic.running_cost = std::make_shared<detail::GenericRunningCost>(*original_.running_cost);
+  if (original_.final_cost) generic.final_cost = std::make_shared<detail::GenericFinalCost>(*original_.final_cost);
+  DesignCollocation stand_in(generic, options_, PatternsLater());
+  stand_in.buildHessianPattern({});  // dense: every block entry is evaluated
+
+  const auto keepDense = [this] {  // interval_jacobian_entries_ is dense until replaced
+    buildHessianPattern({});
+    buildJacobianPattern();
+  };
+  const int rows = defect_->rows(), cols = defect_->jacobianCols();
+  std::vector<Eigen::MatrixXd> hessian(numIntervals(), Eigen::MatrixXd::Zero(cols, cols));
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(rows, cols);
+  std::vector<double> values(stand_in.hess_rows_.size());
+  std::mt19937 rng(20261216);
+  std::uniform_real_distribution<double> magnitude(1.0, 2.0);
+  const auto generic_number = [&] { return (rng() % 2 == 0 ? 1.0 : -1.0) * magnitude(rng); };
+  Eigen::VectorXd z(num_vars_), lambda(num_cons_);
+  for (int point = 0; point < 2; ++point) {
+    for (int k = 0; k < num_vars_; ++k) z(k) = generic_number();
+    for (int k = 0; k < num_steps_; ++k) z(stepOffset() + k) = magnitude(rng);  // steps are positive
+    for (int r = 0; r < num_cons_; ++r) lambda(r) = generic_number();
+    // The stand-ins' values are finite by construction; a transcription that still fails
+    // gets both patterns dense, which is always right.
+    if (!stand_in.hessianValues(z.data(), 1.0, lambda.data(), values.data())) return keepDense();
+    for (int i = 0; i < numIntervals(); ++i) {
+      hessian[i] += stand_in.hess_block_[i].cwiseAbs();
+      if (!stand_in.defect_->evaluate(z.data() + nodeOffset(firstNode(i)), params(z.data()), step(z.data(), i),
+                                      &stand_in.node_[firstNode(i)], stand_in.interval_defect_,
+                                      &stand_in.interval_jacobian_) ||
+          !stand_in.interval_jacobian_.allFinite())
+        return keepDense();
+      jacobian += stand_in.interval_jacobian_.cwiseAbs();
     }
-    if (!finite) continue;
-    cached_z_.clear();  // the point is no iterate: evaluate the first one afresh
-    interval_jacobian_entries_.clear();
-    for (int r = 0; r < jacobian.rows(); ++r)
-      for (int c = 0; c < jacobian.cols(); ++c)
-        if (jacobian(r, c) != 0.0) interval_jacobian_entries_.emplace_back(r, c);
-    return hess_block_;  // each interval's Hessian at z: its non-zeros are the ones to keep
   }
-  cached_z_.clear();
-  return {};
+  interval_jacobian_entries_.clear();
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c)
+      if (jacobian(r, c) != 0.0) interval_jacobian_entries_.emplace_back(r, c);
+  buildHessianPattern(hessian);
+  buildJacobianPattern();
 }
 
 }  // namespace coopt

@@ -65,8 +65,8 @@ class DesignCollocation final : public Nlp {
   bool jacobianValues(const double* z, double* values) override;
 
   /// The exact Hessian of the Lagrangian: per interval, the lower triangle over its nodes,
-  /// p and its step, without the entries that are structurally zero (found at construction;
-  /// the pattern is fixed then); the plant's weighted Hessian is evaluated once per node,
+  /// p and its step, without the entries that are structurally zero (derived at construction
+  /// from the plant's and costs' traced patterns, design_collocation_patterns.cpp); the plant's weighted Hessian is evaluated once per node,
   /// with the weights of every term that touches it.
   bool hasHessian() const override { return true; }
   const std::vector<int>& hessianRows() const override { return hess_rows_; }
@@ -135,12 +135,16 @@ class DesignCollocation final : public Nlp {
   bool updateNodes(const double* z, bool with_jacobian);
   double intervalCost(const double* z, int interval, Eigen::RowVectorXd* gradient);
   void buildJacobianPattern();
+  // Everything but the Jacobian and Hessian patterns: the public constructor derives them,
+  // the stand-in derivePatterns() evaluates takes them dense.
+  struct PatternsLater {};
+  DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options, PatternsLater);
   // The pattern of each interval's lower triangle, keeping the entries `keep` marks
   // non-zero (all of them when keep is empty); see design_collocation_patterns.cpp.
   void buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep);
-  // Sets interval_jacobian_entries_ to the structural non-zeros of an interval Jacobian and
-  // returns those of each interval's Hessian block (empty: keep them all).
-  std::vector<Eigen::MatrixXd> findStructuralZeros();
+  // Both patterns without the structural zeros, from the plant's and costs' patterns
+  // (Plant::dynamicsPattern, RunningCost::pattern, FinalCost::pattern); dense if that fails.
+  void derivePatterns();
   // The trapezoid cost quadrature's second derivatives (CostQuadrature::kTrapezoid).
   void addTrapezoidCostHessian(int interval, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block);
   // Adds node n's f and l Hessians, with the weights gathered, to its interval's block.
