@@ -74,7 +74,7 @@ SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options)
   if (options.check_derivatives)
     r.derivatives_at_start = checkDerivatives(nlp, z0, 1.0, checkMultipliers(nlp.numConstraints()), options.derivative_check);
 
-  const SolverResult result = IpoptSolver(options.ipopt).solve(nlp);
+  const SolverResult result = IpoptSolver(options.ipopt).solve(nlp, options.stop);
   r.problem = identityOf(problem);
   r.options = nlp.options();
   r.solver = result;  // the statistics only

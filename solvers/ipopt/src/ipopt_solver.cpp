@@ -81,7 +81,7 @@ IpoptSolver::IpoptSolver(IpoptOptions options) : options_(std::move(options)) {
   validate(options_);
 }
 
-SolverResult IpoptSolver::solve(Nlp& nlp) const {
+SolverResult IpoptSolver::solve(Nlp& nlp, const StopToken& stop) const {
   SolverResult result;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");  // no banner
@@ -130,12 +130,13 @@ SolverResult IpoptSolver::solve(Nlp& nlp) const {
     return result;
   }
 
-  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, exact, user_scaling ? &factors : nullptr);
+  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, exact, user_scaling ? &factors : nullptr, stop);
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  result.status = fromIpopt(status);
+  // Ipopt has one status for any callback's stop; ours is the only callback, so it is an interrupt.
+  result.status = status == Ipopt::User_Requested_Stop && adapter->stopped() ? SolverStatus::kInterrupted : fromIpopt(status);
   result.message = statusMessage(result.status);
   result.z = adapter->finalPoint();
   result.lower_bound_multipliers = adapter->finalLowerBoundMultipliers();

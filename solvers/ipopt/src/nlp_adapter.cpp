@@ -130,6 +130,14 @@ bool NlpAdapter::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_
   return true;
 }
 
+bool NlpAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
+                                       Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                       Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                       Ipopt::IpoptCalculatedQuantities*) {
+  if (stop_.stopRequested()) stopped_ = true;
+  return !stopped_;
+}
+
 void NlpAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
                                    const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                                    const Ipopt::Number*, const Ipopt::Number* lambda,

@@ -4,6 +4,7 @@
 #include <IpTNLP.hpp>
 
 #include "coopt/nlp.h"
+#include "coopt/stop_token.h"
 
 namespace coopt {
 
@@ -18,8 +19,9 @@ class NlpAdapter final : public Ipopt::TNLP {
   /// exact_hessian: hand Ipopt the NLP's own Hessian (Nlp::hasHessian() must hold).
   /// scaling: what get_scaling_parameters answers; null: none (Ipopt then asks only with
   /// nlp_scaling_method=user-scaling, which the solver does not set without factors).
-  NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling)
-      : nlp_(nlp), exact_hessian_(exact_hessian), scaling_(scaling) {}
+  /// stop: asked at every iteration; once requested, Ipopt ends with User_Requested_Stop.
+  NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling, StopToken stop)
+      : nlp_(nlp), exact_hessian_(exact_hessian), scaling_(scaling), stop_(std::move(stop)) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -41,6 +43,11 @@ class NlpAdapter final : public Ipopt::TNLP {
   bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
                               Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
                               Ipopt::Number* g_scaling) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                          const Ipopt::Number* g, const Ipopt::Number* lambda,
@@ -53,6 +60,8 @@ class NlpAdapter final : public Ipopt::TNLP {
   const Eigen::VectorXd& finalUpperBoundMultipliers() const { return final_z_upper_; }
   const Eigen::VectorXd& finalConstraintMultipliers() const { return final_lambda_; }
   double finalObjective() const { return final_objective_; }
+  /// True once intermediate_callback has ended the solve on the stop token.
+  bool stopped() const { return stopped_; }
   long objectiveEvaluations() const { return f_evals_; }
   long gradientEvaluations() const { return grad_evals_; }
   long constraintEvaluations() const { return g_evals_; }
@@ -65,6 +74,8 @@ class NlpAdapter final : public Ipopt::TNLP {
   Nlp& nlp_;
   bool exact_hessian_;
   const ScaleFactors* scaling_;
+  StopToken stop_;
+  bool stopped_ = false;
   Eigen::VectorXd final_z_, final_z_lower_, final_z_upper_, final_lambda_;
   double final_objective_ = 0.0;
   double evaluation_seconds_ = 0.0;

@@ -19,6 +19,7 @@ std::string statusName(SolverStatus s) {
     case SolverStatus::kInvalidOption: return "Invalid_Option";
     case SolverStatus::kInvalidNumberDetected: return "Invalid_Number_Detected";
     case SolverStatus::kNotSolved: return "Not_Solved";
+    case SolverStatus::kInterrupted: return "Interrupted";
     case SolverStatus::kInternalError: return "Internal_Error";
   }
   return "Internal_Error";
@@ -47,6 +48,7 @@ std::string statusMessage(SolverStatus s) {
     case SolverStatus::kInvalidOption: return "an Ipopt option was rejected";
     case SolverStatus::kInvalidNumberDetected: return "the model returned a non-finite value where the solver could not recover";
     case SolverStatus::kNotSolved: return "the solve did not run";
+    case SolverStatus::kInterrupted: return "interrupted (a signal, or the caller's stop request) before convergence";
     case SolverStatus::kInternalError: return "Ipopt failed internally";
   }
   return "Ipopt failed internally";

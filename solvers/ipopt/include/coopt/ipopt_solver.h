@@ -6,7 +6,9 @@
 //
 // Pitfalls:
 //  1. Ipopt's headers stay inside this library; users see only this header.
-//  2. An option Ipopt rejects (unknown name, wrong type or value) ends the solve with
+//  2. A stop requested on `stop` (coopt/stop_token.h, from a signal handler or another
+//     thread) ends the solve at Ipopt's next iteration with kInterrupted and the last iterate.
+//  3. An option Ipopt rejects (unknown name, wrong type or value) ends the solve with
 //     kInvalidOption and a message naming the option; it never throws.
 #pragma once
 
@@ -17,6 +19,7 @@
 #include "coopt/ipopt_options.h"
 #include "coopt/nlp.h"
 #include "coopt/solver_stats.h"
+#include "coopt/stop_token.h"
 
 namespace coopt {
 
@@ -33,7 +36,7 @@ struct SolverResult : SolverStats {
 class IpoptSolver {
  public:
   explicit IpoptSolver(IpoptOptions options = {});
-  SolverResult solve(Nlp& nlp) const;
+  SolverResult solve(Nlp& nlp, const StopToken& stop = {}) const;
 
  private:
   IpoptOptions options_;

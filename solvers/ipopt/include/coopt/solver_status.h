@@ -21,6 +21,7 @@ enum class SolverStatus {
   kInvalidOption,
   kInvalidNumberDetected,
   kNotSolved,  ///< never ran (a study point refused before its solve)
+  kInterrupted,  ///< stopped by the caller's StopToken (coopt/stop_token.h), the last iterate kept
   kInternalError,
 };
 

@@ -17,7 +17,10 @@
 //     (an option Ipopt refuses: SolverStatus::kInvalidOption, r.solver.message says which).
 //  2. Ipopt's linear solver, MUMPS, is not thread-safe: never run two solves at once in one
 //     process. Studies run in sequence, or in child processes (coopt/study/multistart.h).
-//  3. It writes nothing and prints nothing; coopt/io/solution_files.h writes the report.
+//  3. options.stop (coopt/stop_token.h) ends the solve at Ipopt's next iteration once the
+//     caller requests it: r.solver.status is kInterrupted and r keeps the last iterate, as
+//     for any failure. The caller owns signals; this library installs no handler.
+//  4. It writes nothing and prints nothing; coopt/io/solution_files.h writes the report.
 #pragma once
 
 #include <optional>
@@ -26,6 +29,7 @@
 #include "coopt/derivative_check.h"
 #include "coopt/ipopt_options.h"
 #include "coopt/open_loop_verification.h"
+#include "coopt/stop_token.h"
 #include "coopt/study/solve_report.h"
 #include "coopt/trajectory.h"
 #include "coopt/trajectory_problem.h"
@@ -45,6 +49,8 @@ struct SolveOptions {
   /// where it ends (coopt/derivative_check.h; seconds at the bat's 81 knots).
   bool check_derivatives = false;
   DerivativeCheckOptions derivative_check;
+  /// Ends the solve at the next iteration once requested (kInterrupted); copies share it.
+  StopToken stop;
 };
 
 /// The collocation options a solve uses: options.collocation if set, else the problem's defaults.
