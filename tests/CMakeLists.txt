@@ -70,6 +70,17 @@ add_test(NAME cli.multistart COMMAND ${CMAKE_COMMAND} -DCOOPT=$<TARGET_FILE:coop
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/multistart -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/multistart_test.cmake)
 set_tests_properties(cli.multistart PROPERTIES TIMEOUT 900)
 
-set_tests_properties(cli.runs cli.studies cli.failures cli.plugins cli.multistart PROPERTIES LABELS cli)
+# Interrupts: SIGINT and SIGTERM during a solve (exit 130, failed.json, solution.json kept),
+# and interrupted studies resumed with --resume (the same tables as uninterrupted runs).
+add_test(NAME cli.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/interrupt_test.sh $<TARGET_FILE:coopt>
+         ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+foreach(kind multistart sweep pareto)
+  add_test(NAME cli.resume_${kind} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/resume_test.sh ${kind}
+           $<TARGET_FILE:coopt> ${CMAKE_CURRENT_BINARY_DIR}/resume_${kind})
+endforeach()
+set_tests_properties(cli.interrupt cli.resume_multistart cli.resume_sweep cli.resume_pareto PROPERTIES TIMEOUT 600)
+
+set_tests_properties(cli.runs cli.studies cli.failures cli.plugins cli.multistart cli.interrupt cli.resume_multistart
+                     cli.resume_sweep cli.resume_pareto PROPERTIES LABELS cli)
 set_tests_properties(examples.solve_program PROPERTIES LABELS example)
 set_tests_properties(cli.plot PROPERTIES LABELS "cli;figures")

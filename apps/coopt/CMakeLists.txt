@@ -9,12 +9,14 @@ endif()
 # files and settings text coopt::io's.
 add_executable(coopt main.cpp solve_args.cpp solve_summary.cpp problem_description.cpp plot_runner.cpp
                multistart_command.cpp multistart_report.cpp study_merge.cpp sweep_command.cpp study_jobs.cpp
-               pareto_command.cpp point_files.cpp job_hint.cpp)
+               pareto_command.cpp point_files.cpp job_hint.cpp interrupt.cpp
+               study_manifest.cpp study_resume.cpp)
 target_compile_definitions(coopt PRIVATE COOPT_PYTHON="${COOPT_PYTHON}"
                            COOPT_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/apps/plot/coopt_plot.py"
                            COOPT_SOURCE_MULTISTART_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/apps/plot/multistart_plot.py"
                            COOPT_SOURCE_STUDY_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/apps/plot/coopt_study_plot.py")
-target_link_libraries(coopt PRIVATE coopt::io coopt::study coopt::problems CLI11::CLI11 coopt_warnings)
+target_link_libraries(coopt PRIVATE coopt::io coopt::study coopt::problems CLI11::CLI11
+                      nlohmann_json::nlohmann_json coopt_warnings)
 install(FILES ${PROJECT_SOURCE_DIR}/apps/plot/coopt_plot.py ${PROJECT_SOURCE_DIR}/apps/plot/multistart_plot.py
         ${PROJECT_SOURCE_DIR}/apps/plot/coopt_study_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/coopt)
 # The installed program finds the installed libraries next to it.

@@ -6,15 +6,18 @@
 //                    [--init DIR/solution.json] [--config FILE.json] [--set KEY=VALUE]...
 //                    [--hessian auto|exact|limited-memory] [--scaling auto|gradient-based|off]
 //                    [--ipopt NAME=VALUE]... [--random-guess SEED] [--label KEY=VALUE]...
-//                    [--multistart N [--seed S] [--jobs J] [--emit-jobs FILE]]
+//                    [--multistart N [--seed S] [--jobs J] [--emit-jobs FILE] [--resume DIR]]
 //   coopt merge DIRS... --out DIR
 //   coopt plot DIR
-//   coopt sweep NAME --param P --from A --to B --steps K [--mode fix|upper|lower] [--out DIR] [--emit-jobs FILE]
+//   coopt sweep NAME --param P --from A --to B --steps K [--mode fix|upper|lower] [--out DIR | --resume DIR]
+//                    [--emit-jobs FILE] [the solve options]
+//   coopt pareto NAME --objectives F1,F2 --points K [--to EPS_END] [--out DIR | --resume DIR] [--emit-jobs FILE]
 //                    [the solve options]
-//   coopt pareto NAME --objectives F1,F2 --points K [--to EPS_END] [--out DIR] [--emit-jobs FILE] [the solve options]
 // Exit status: 0 solved and verified (or plotted; for a study, every point), 1 the solver
 // failed (a study: at some point), 2 bad input, 3 solved but the re-simulation disagrees
-// with the collocation, 4 solved and written but the figures could not be made.
+// with the collocation, 4 solved and written but the figures could not be made, 130
+// interrupted by SIGINT or SIGTERM (the last iterate in DIR/failed.json; a second signal
+// ends at once).
 #include <algorithm>
 #include <cstdint>
 #include <iostream>
@@ -32,6 +35,7 @@
 #include "coopt/random_guess.h"
 #include "coopt/study/solve.h"
 #include "exit_code.h"
+#include "interrupt.h"
 #include "multistart_command.h"
 #include "plot_runner.h"
 #include "problem_description.h"
@@ -43,6 +47,7 @@
 namespace {
 
 using coopt::kBadInput;
+using coopt::kInterrupted;
 using coopt::kPlotFailed;
 using coopt::kSolved;
 using coopt::kSolverFailed;
@@ -124,6 +129,12 @@ coopt::io::Labels parseLabels(const std::vector<std::string>& texts) {
 
 // The solve's exit status once the solver has run: files written, failures reported.
 int finishSolve(const coopt::study::SolveReport& report, const coopt::SolveArgs& a) {
+  if (report.solver.status == coopt::SolverStatus::kInterrupted) {
+    std::cerr << "coopt: interrupted at iteration " << report.solver.iterations << "; " << a.out
+              << "/solution.json left unchanged\n";
+    reportFailure(report, a.out);
+    return kInterrupted;
+  }
   const bool derivatives_wrong = (report.derivatives_at_start && !report.derivatives_at_start->passed()) ||
                                  (report.derivatives_at_solution && !report.derivatives_at_solution->passed());
   if (derivatives_wrong) {
@@ -222,9 +233,14 @@ int main(int argc, char** argv) {
       ->capture_default_str()->needs(multi_opt);
   solve_cmd->add_option("--jobs", multi.jobs, "starts run at a time (default: the hardware threads)")
       ->check(CLI::Range(1, 4096))->needs(multi_opt);
-  solve_cmd->add_option("--emit-jobs", multi.emit_jobs,
-                        "write the starts as shell commands to FILE (for GNU parallel or Slurm) instead of running them")
+  CLI::Option* emit_opt = solve_cmd->add_option(
+      "--emit-jobs", multi.emit_jobs,
+      "write the starts as shell commands to FILE (for GNU parallel or Slurm) instead of running them")
       ->needs(multi_opt);
+  std::string resume_dir;
+  solve_cmd->add_option("--resume", resume_dir,
+                        "continue the interrupted multi-start in DIR (same arguments): finished starts are kept")
+      ->needs(multi_opt)->excludes(emit_opt)->excludes(solve_cmd->get_option("--out"));
   CLI::App* merge_cmd = app.add_subcommand("merge", "gather the outcome.json of a study's jobs and report the study");
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -247,10 +263,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"fix", "upper", "lower"}))
       ->capture_default_str();
   sweep_cmd->add_option("--out", sweep_args.out, "output directory")->capture_default_str();
-  std::string sweep_emit;
-  sweep_cmd->add_option("--emit-jobs", sweep_emit,
-                        "write one independent coopt solve per point to FILE (GNU parallel, Slurm) instead of running "
-                        "them; gather them with coopt merge");
+  std::string sweep_emit, sweep_resume;
+  CLI::Option* sweep_emit_opt =
+      sweep_cmd->add_option("--emit-jobs", sweep_emit,
+                            "write one independent coopt solve per point to FILE (GNU parallel, Slurm) instead of "
+                            "running them; gather them with coopt merge");
+  sweep_cmd->add_option("--resume", sweep_resume, "continue the interrupted sweep in DIR (same arguments): finished points are kept")
+      ->excludes(sweep_emit_opt)->excludes(sweep_cmd->get_option("--out"));
   CLI::App* pareto_cmd = app.add_subcommand(
       "pareto", "a Pareto front by the epsilon-constraint method: DIR/pareto.csv, DIR/pareto.png");
   coopt::SolveArgs pareto_args;
@@ -266,9 +285,13 @@ int main(int argc, char** argv) {
   CLI::Option* to_option = pareto_cmd->add_option(
       "--to", pareto_to, "the last epsilon on F2 (SI; default: a parameter's lower bound, or 10 % of the peak)");
   pareto_cmd->add_option("--out", pareto_args.out, "output directory")->capture_default_str();
-  pareto_cmd->add_option("--emit-jobs", pareto.emit_jobs,
-                         "solve the unconstrained optimum here, then write one coopt solve per other point to FILE "
-                         "(GNU parallel, Slurm), each from it; gather them with coopt merge");
+  CLI::Option* pareto_emit_opt =
+      pareto_cmd->add_option("--emit-jobs", pareto.emit_jobs,
+                             "solve the unconstrained optimum here, then write one coopt solve per other point to FILE "
+                             "(GNU parallel, Slurm), each from it; gather them with coopt merge");
+  std::string pareto_resume;
+  pareto_cmd->add_option("--resume", pareto_resume, "continue the interrupted front in DIR (same arguments): finished points are kept")
+      ->excludes(pareto_emit_opt)->excludes(pareto_cmd->get_option("--out"));
   for (CLI::App* command : {list, describe_cmd})
     command->add_option("--plugin", plugins, "a shared library of problems built with COOPT_PLUGIN (repeatable)")
         ->allow_extra_args(false);
@@ -288,7 +311,12 @@ int main(int argc, char** argv) {
   }
   if (sweep_cmd->parsed()) a = sweep_args;
   if (pareto_cmd->parsed()) a = pareto_args;
+  if (sweep_cmd->parsed() && !sweep_resume.empty()) a.out = sweep_resume;
+  if (pareto_cmd->parsed() && !pareto_resume.empty()) a.out = pareto_resume;
+  pareto.resume = !pareto_resume.empty();
   if (*to_option) pareto.to = pareto_to;
+  // Every command from here on may solve: a signal stops its solves, not the program.
+  if (solve_cmd->parsed() || sweep_cmd->parsed() || pareto_cmd->parsed()) a.stop = coopt::installInterruptHandlers();
   coopt::ProblemRegistry registry;
   try {
     registry = problemsWith(list->parsed() || describe_cmd->parsed() ? plugins : a.plugins);
@@ -301,12 +329,14 @@ int main(int argc, char** argv) {
     if (describe_cmd->parsed()) return describe(registry, describe_name);
     if (sweep_cmd->parsed()) {
       sweep.mode = coopt::study::parseSweepMode(sweep_mode);
-      return coopt::runSweep(registry, a, sweep, sweep_emit);
+      return coopt::runSweep(registry, a, sweep, sweep_emit, !sweep_resume.empty());
     }
     if (pareto_cmd->parsed()) return coopt::runPareto(registry, a, pareto);
     run.random_guess = random_opt->count() > 0;
     if (multi_opt->count()) {
       multi.max_iter_given = solve_cmd->get_option("--max-iter")->count() > 0;
+      multi.resume = !resume_dir.empty();
+      if (multi.resume) a.out = resume_dir;
       return coopt::runMultistart(registry, a, multi, std::cout);
     }
     return solve(registry, a, run);

@@ -11,8 +11,12 @@
 #include "job_hint.h"
 #include "plot_runner.h"
 #include "point_files.h"
+#include "coopt/io/settings.h"
+#include "coopt/io/solution_reader.h"
 #include "study_commands.h"
 #include "study_jobs.h"
+#include "study_manifest.h"
+#include "study_resume.h"
 
 namespace coopt {
 namespace {
@@ -40,6 +44,18 @@ std::string number(double v) {
   return buf;
 }
 
+StudyManifest manifestOf(const SolveArgs& study, const ParetoSpec& spec) {
+  StudyManifest m{"pareto", solveArguments(portable(study))};
+  for (const std::string& s : {std::string("--objectives"), spec.objectives, std::string("--points"),
+                               std::to_string(spec.points)})
+    m.arguments.push_back(s);
+  if (spec.to) {
+    m.arguments.push_back("--to");
+    m.arguments.push_back(io::exactText(*spec.to));
+  }
+  return m;
+}
+
 }  // namespace
 
 int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const ParetoSpec& spec) {
@@ -60,15 +76,33 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
   const std::string unit = measure.unit.empty() ? "" : " " + measure.unit;
   auto describe = [&](const StudyPoint& p) { return measure.name + " <= " + number(p.value) + unit; };
 
-  // Point 0, the unconstrained optimum, says where the front starts.
+  auto labels = [&](const StudyPoint& p) { return paretoLabels(measure, p.index, p.value, spec.points); };
+  const bool local = spec.emit_jobs.empty();
+
+  // Point 0, the unconstrained optimum, says where the front starts; a resume takes it from
+  // DIR/points/000 if it was finished there.
   study::ParetoAnchor anchor;
+  bool anchor_kept = false;
   try {
-    anchor = study::solveParetoAnchor(setup, measure);
-  } catch (const std::invalid_argument& e) {
+    if (local && spec.resume) {
+      checkStudyManifest(study.out, manifestOf(study, spec));
+      const StudyPoint zero{0, PointResult::kNaN, {}, -1};
+      if (const std::optional<io::RunOutcome> o = finishedPoint(study.out, zero, "epsilon"); o && o->run.good()) {
+        anchor = study::keptParetoAnchor(
+            measure, keptRow(zero, *o), io::readSolutionTrajectory(pointDirectory(study.out, 0) + "/solution.json", problem));
+        anchor_kept = true;
+      }
+    }
+    if (!anchor_kept) anchor = study::solveParetoAnchor(setup, measure);
+  } catch (const std::exception& e) {  // bad input, another study, a folder that cannot be written
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
   const study::SolveReport& first = anchor.report;
+  if (first.solver.status == SolverStatus::kInterrupted) {
+    std::cerr << "coopt: interrupted at the unconstrained optimum; nothing kept\n";
+    return kInterrupted;
+  }
   if (!anchor.row.result.verified()) {
     std::cerr << "coopt: the unconstrained optimum (" << statusName(first.solver.status) << ", "
               << (anchor.row.result.converged() ? "not verified" : "not converged")
@@ -89,9 +123,20 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
+  // A fresh front, its input found good, forgets an earlier study's points in DIR.
+  try {
+    if (local && !spec.resume) {
+      clearPointOutcomes(study.out, points);
+      writeStudyManifest(study.out, manifestOf(study, spec));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "coopt: " << e.what() << "\n";
+    return kBadInput;
+  }
   std::cout << "pareto " << problem.name << ": " << problem.objective_name << " against " << measure.name << " from "
             << number(start) << unit << " down to " << number(end) << unit << " in " << points.size() << " points\n";
-  std::cout << pointLine(anchor.row.result, measure.name + " free") << std::endl;
+  std::cout << pointLine(anchor.row.result, measure.name + " free") << (anchor_kept ? "  (finished before)" : "")
+            << std::endl;
 
   if (!spec.emit_jobs.empty()) {
     // Point 0 is solved here (the epsilons need its F2); its files and outcome go where the
@@ -111,15 +156,25 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
   }
   std::vector<ParetoRow> rows;
   try {
-    writePointFiles(first, pointDirectory(study.out, 0));
-    PointPrinter printer(study.out, describe);
-    rows = study::solveParetoFront(setup, measure, anchor, points, printer);
+    if (!anchor_kept) {
+      writePointFiles(first, pointDirectory(study.out, 0));
+      writePointOutcome(anchor.row.result, labels(points.front()), pointDirectory(study.out, 0));
+    }
+    PointPrinter printer(study.out, describe, labels);
+    const study::FinishedPoints finished =
+        spec.resume ? finishedPoints(study.out, points, "epsilon", problem) : study::FinishedPoints{};
+    rows = study::solveParetoFront(setup, measure, anchor, points, printer, finished);
   } catch (const std::exception& e) {  // bad input, or a point's files that cannot be written
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
   std::vector<PointResult> results;
   for (const ParetoRow& r : rows) results.push_back(r.result);
+  if (study::interrupted(points, results)) {  // only a stop request leaves points unsolved
+    std::cerr << "coopt: interrupted; the finished points are in " << study.out << "/points, " << study.out
+              << "/pareto.csv left unchanged; continue with the same command and --resume " << study.out << "\n";
+    return kInterrupted;
+  }
   try {
     io::writeParetoTable(study.out + "/pareto.csv", first.problem, measure, rows);
   } catch (const std::runtime_error& e) {

@@ -6,6 +6,7 @@
 
 #include "coopt/io/settings.h"
 #include "coopt/io/solution_files.h"
+#include "exit_code.h"
 
 namespace coopt {
 
@@ -30,6 +31,10 @@ void writePointFiles(const study::SolveReport& report, const std::string& dir) {
     io::writeSolutionFiles(report, dir);
     return;
   }
+  if (report.solver.status == SolverStatus::kInterrupted) {
+    if (report.hasIterate()) io::writeFailedSolution(report, dir);
+    return;
+  }
   // The folder must not say more than the table: a result from an earlier run goes.
   std::error_code ec;
   std::filesystem::remove(dir + "/solution.json", ec);
@@ -45,9 +50,26 @@ std::string pointLine(const study::PointResult& r, const std::string& what) {
   return line + (r.warm_from >= 0 ? "  (from " + std::to_string(r.warm_from) + ")" : std::string());
 }
 
+int pointExitCode(const study::PointResult& r) {
+  if (r.run.solver.status == SolverStatus::kInterrupted) return kInterrupted;
+  if (!r.converged()) return kSolverFailed;
+  return r.verified() ? kSolved : kVerificationFailed;
+}
+
+void writePointOutcome(const study::PointResult& result, io::Labels labels, const std::string& dir) {
+  labels["warm_from"] = std::to_string(result.warm_from);
+  io::writeOutcomeFile(result.run, pointExitCode(result), labels, dir);
+}
+
 void PointPrinter::solved(const study::StudyPoint& point, const study::SolveReport& report, study::PointResult& result) {
   std::cout << pointLine(result, describe_(point)) << std::endl;
-  if (result.converged() || report.hasIterate()) writePointFiles(report, pointDirectory(directory_, point.index));
+  const std::string dir = pointDirectory(directory_, point.index);
+  if (result.converged() || report.hasIterate()) writePointFiles(report, dir);
+  writePointOutcome(result, labels_(point), dir);  // last: a resume trusts a point by it
+}
+
+void PointPrinter::kept(const study::StudyPoint& point, const study::PointResult& result) {
+  std::cout << pointLine(result, describe_(point)) << "  (finished before)" << std::endl;
 }
 
 void PointPrinter::refused(const study::StudyPoint& point, const std::string& why, study::PointResult& result) {

@@ -1,5 +1,6 @@
 #include "solve_args.h"
 
+#include <filesystem>
 #include <stdexcept>
 
 #include "coopt/io/settings.h"
@@ -57,7 +58,16 @@ study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs&
   for (const std::string& r : a.raw) s.options.ipopt.raw.push_back(parseRawOption(r));
   if (!a.init.empty()) s.options.warm_start = io::readSolutionTrajectory(a.init, s.problem);
   s.options.check_derivatives = a.check_derivatives;
+  s.options.stop = a.stop;
   return s;
+}
+
+SolveArgs portable(const SolveArgs& args) {
+  const auto absolute = [](const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); };
+  SolveArgs p = args;
+  for (std::string& plugin : p.plugins) plugin = absolute(plugin);
+  if (!p.config.empty()) p.config = absolute(p.config);
+  return p;
 }
 
 std::vector<std::string> solveArguments(const SolveArgs& a) {

@@ -12,6 +12,7 @@
 
 #include "coopt/ipopt_options.h"
 #include "coopt/problem_registry.h"
+#include "coopt/stop_token.h"
 #include "coopt/study/solve.h"
 
 namespace coopt {
@@ -28,6 +29,7 @@ struct SolveArgs {
   std::string config;            ///< a JSON file of settings
   std::vector<std::string> set;  ///< KEY=VALUE settings, after the config file's
   bool check_derivatives = false;  ///< finite-difference check where the solve starts and ends
+  StopToken stop;                  ///< the interrupt handlers' (interrupt.h); never an argument
 };
 
 /// Declares the problem name, --plugin, the collocation, settings, warm-start and Ipopt
@@ -38,6 +40,10 @@ void addSolveOptions(CLI::App& command, SolveArgs& args);
 /// the warm start if --init was given). Throws std::invalid_argument naming what is wrong
 /// (unknown problem, a bad setting or option, an --init file that does not fit).
 study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs& args);
+
+/// `args` with --plugin and --config made absolute, so they mean the same from anywhere (a
+/// job's command line, a resume from another folder).
+SolveArgs portable(const SolveArgs& args);
 
 /// The arguments after `coopt solve` that reproduce `args` (problem name first; --out and
 /// --plot are left to the caller), e.g. for a job list.

@@ -97,15 +97,18 @@ int finishStudy(const std::string& kind, const std::vector<PointResult>& results
 
 }  // namespace
 
+Labels sweepLabels(const SweepSpec& spec, const StudyPoint& point) {
+  return {{"study", "sweep"}, {"index", std::to_string(point.index)},
+          {"value", exactNumber(point.value)}, {"param", spec.param},
+          {"mode", study::toString(spec.mode)}, {"from", exactNumber(spec.from)},
+          {"to", exactNumber(spec.to)}, {"steps", std::to_string(spec.steps)}};
+}
+
 std::vector<Job> sweepJobs(const SolveArgs& study, const SweepSpec& spec, const std::vector<StudyPoint>& points) {
   std::vector<Job> jobs;
   for (StudyPoint point : points) {
     point.warm_from = -1;  // independent: a job cannot wait for its neighbour
-    jobs.push_back(pointJob(study, point,
-                            {{"study", "sweep"}, {"index", std::to_string(point.index)},
-                             {"value", exactNumber(point.value)}, {"param", spec.param},
-                             {"mode", study::toString(spec.mode)}, {"from", exactNumber(spec.from)},
-                             {"to", exactNumber(spec.to)}, {"steps", std::to_string(spec.steps)}}));
+    jobs.push_back(pointJob(study, point, sweepLabels(spec, point)));
   }
   return jobs;
 }

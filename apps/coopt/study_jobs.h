@@ -22,6 +22,9 @@
 
 namespace coopt {
 
+/// The labels of a sweep's point: study=sweep, its index and value, the sweep's parameters.
+io::Labels sweepLabels(const study::SweepSpec& spec, const study::StudyPoint& point);
+
 /// One job per point, each writing DIR/points/NNN, labelled study=sweep with its index,
 /// value and the sweep's own parameters (so a merge can rebuild the table alone).
 std::vector<io::Job> sweepJobs(const SolveArgs& study, const study::SweepSpec& spec,

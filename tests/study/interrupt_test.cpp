@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "coopt/study/solve.h"
+#include "coopt/study/sweep.h"
 #include "mass_rail/mass_rail.h"
 
 namespace coopt::study {
@@ -29,6 +30,73 @@ TEST(Interrupt, AnUnrequestedTokenChangesNothing) {
   EXPECT_EQ(with_token.solver.status, plain.solver.status);
   EXPECT_EQ(with_token.solver.iterations, plain.solver.iterations);
   EXPECT_EQ(with_token.solver.objective, plain.solver.objective);
+}
+
+// Stops the study's token once `stop_after` points are solved, as a signal would mid-study.
+struct StoppingObserver : ContinuationObserver {
+  StopToken stop;
+  int stop_after = -1, solved_points = 0, kept_points = 0;
+  void solved(const StudyPoint&, const SolveReport&, PointResult&) override {
+    if (++solved_points == stop_after) stop.requestStop();
+  }
+  void kept(const StudyPoint&, const PointResult&) override { ++kept_points; }
+};
+
+// A sweep stopped after its second point ends there; resumed with those two rows and their
+// solutions, it solves only the third and gives the rows of an uninterrupted sweep.
+TEST(Interrupt, AStoppedSweepResumesToTheUninterruptedRows) {
+  SolveSetup setup{mass_rail::makeProblem(), {}};
+  const SweepSpec spec{"mass", 0.6, 1.2, 3, SweepMode::kLower};
+  StoppingObserver plain;
+  const SweepResult whole = sweep(setup, spec, plain);
+  ASSERT_EQ(whole.results.size(), 3u);
+
+  setup.options.stop = StopToken::create();
+  StoppingObserver cutter;
+  cutter.stop = setup.options.stop;
+  cutter.stop_after = 2;
+  const SweepResult cut = sweep(setup, spec, cutter);
+  EXPECT_EQ(cut.results.size(), 2u);  // the third never started
+  EXPECT_TRUE(interrupted(cut.points, cut.results));
+  EXPECT_FALSE(interrupted(whole.points, whole.results));
+
+  // The rows a resume reads back, and the solutions: re-solved here as the cut run solved
+  // them (deterministic), where a command line reads them from the points' solution.json.
+  setup.options.stop = StopToken::create();  // a fresh run's token
+  FinishedPoints finished;
+  for (const PointResult& r : cut.results) finished.rows[r.index] = r;
+  int asked_for = -1;
+  // Point 1 started from point 0's solution; to reproduce the uninterrupted point 2 exactly,
+  // its start must be point 1's solution as the uninterrupted run had it.
+  Trajectory point0 = solve(pointSetup(setup, cut.points[0], nullptr)).trajectory;
+  Trajectory point1 = solve(pointSetup(setup, cut.points[1], &point0)).trajectory;
+  finished.solution = [&](int index) {
+    asked_for = index;
+    return index == 1 ? point1 : point0;
+  };
+  StoppingObserver resumer;
+  const SweepResult resumed = sweep(setup, spec, resumer, finished);
+  EXPECT_EQ(resumer.kept_points, 2);
+  EXPECT_EQ(resumer.solved_points, 1);
+  EXPECT_EQ(asked_for, 1);  // the last verified point before the first one solved
+  ASSERT_EQ(resumed.results.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(resumed.results[i].run.solver.objective, whole.results[i].run.solver.objective) << i;
+    EXPECT_EQ(resumed.results[i].run.solver.iterations, whole.results[i].run.solver.iterations) << i;
+    EXPECT_EQ(resumed.results[i].warm_from, whole.results[i].warm_from) << i;
+    EXPECT_EQ(resumed.results[i].sensitivity, whole.results[i].sensitivity) << i;
+  }
+}
+
+// A token requested before the study starts: nothing is solved.
+TEST(Interrupt, AStudyStoppedBeforeItStartsSolvesNothing) {
+  SolveSetup setup{mass_rail::makeProblem(), {}};
+  setup.options.stop = StopToken::create();
+  setup.options.stop.requestStop();
+  StoppingObserver observer;
+  const SweepResult s = sweep(setup, {"mass", 0.6, 1.2, 3, SweepMode::kLower}, observer);
+  EXPECT_TRUE(s.results.empty());
+  EXPECT_EQ(observer.solved_points, 0);
 }
 
 }  // namespace

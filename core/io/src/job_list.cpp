@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,8 +38,15 @@ pid_t spawnJob(const std::string& program, const Job& job) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // Its own process group: a terminal's Ctrl-C goes to this program alone, which passes it
+  // on once (a job that saw it twice would end at once, without its last iterate).
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = -1;
-  const int error = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  const int error = posix_spawn(&pid, program.c_str(), &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   return error == 0 ? pid : -1;
 }
@@ -53,7 +61,7 @@ std::string currentProgram() {
 }
 
 std::vector<int> runJobs(const std::string& program, const std::vector<Job>& jobs, int workers,
-                         const std::function<void(size_t, int)>& on_done) {
+                         const std::function<void(size_t, int)>& on_done, const StopToken& stop) {
   if (workers < 1) throw std::invalid_argument("runJobs: needs at least one worker");
   std::vector<int> status(jobs.size(), -1);
   std::map<pid_t, size_t> running;
@@ -62,8 +70,15 @@ std::vector<int> runJobs(const std::string& program, const std::vector<Job>& job
     status[job] = code;
     if (on_done) on_done(job, code);
   };
-  while (next < jobs.size() || !running.empty()) {
-    while (next < jobs.size() && static_cast<int>(running.size()) < workers) {
+  bool passed_on = false;  // the stop, to the running jobs
+  for (;;) {
+    const bool stopping = stop.stopRequested();
+    if ((stopping || next == jobs.size()) && running.empty()) break;
+    if (stopping && !passed_on) {
+      for (const auto& [pid, job] : running) kill(pid, SIGINT);
+      passed_on = true;
+    }
+    while (!stopping && next < jobs.size() && static_cast<int>(running.size()) < workers) {
       const pid_t pid = spawnJob(program, jobs[next]);
       if (pid > 0)
         running[pid] = next;

@@ -10,11 +10,15 @@ std::vector<study::StartResult> ProcessExecutor::run(const std::vector<study::St
   std::vector<Job> jobs;
   for (const study::StartPlan& plan : starts) jobs.push_back(job_of_(plan));
   std::vector<study::StartResult> results(starts.size());
+  for (size_t i = 0; i < starts.size(); ++i) {
+    results[i].plan = starts[i];
+    results[i].location = jobs[i].dir;
+    results[i].error = "not started (interrupted)";
+  }
   outcomes_.assign(starts.size(), std::nullopt);
   runJobs(program_, jobs, workers_, [&](size_t i, int status) {
     study::StartResult& r = results[i];
-    r.plan = starts[i];
-    r.location = jobs[i].dir;
+    r.error.clear();
     if (std::filesystem::exists(std::filesystem::path(jobs[i].dir) / "outcome.json")) {
       try {
         outcomes_[i] = readOutcomeFile(jobs[i].dir);
@@ -26,7 +30,7 @@ std::vector<study::StartResult> ProcessExecutor::run(const std::vector<study::St
       r.error = "exit status " + std::to_string(status) + " and no outcome.json (see " + jobs[i].dir + "/log.txt)";
     }
     if (done) done(r);
-  });
+  }, stop_);
   return results;
 }
 

@@ -15,12 +15,29 @@ void checkPoints(const SolveSetup& study, const std::vector<StudyPoint>& points)
 }
 
 std::vector<PointResult> solveInSequence(const SolveSetup& study, const std::vector<StudyPoint>& points,
-                                         const Trajectory* start, int start_index, ContinuationObserver& observer) {
+                                         const Trajectory* start, int start_index, ContinuationObserver& observer,
+                                         const FinishedPoints& finished) {
   std::vector<PointResult> results;
   Trajectory last_verified;
   int last_index = start ? start_index : -1;
+  bool loaded = true;  // last_verified holds point last_index's solution (else it is still on disk)
   if (start) last_verified = *start;
   for (const StudyPoint& point : points) {
+    const auto done = finished.rows.find(point.index);
+    if (done != finished.rows.end()) {
+      observer.kept(point, done->second);
+      if (done->second.verified()) {
+        last_index = point.index;
+        loaded = false;
+      }
+      results.push_back(done->second);
+      continue;
+    }
+    if (study.options.stop.stopRequested()) break;
+    if (!loaded) {
+      last_verified = finished.solution(last_index);
+      loaded = true;
+    }
     PointResult result;
     SolveReport report;
     try {
@@ -46,8 +63,16 @@ std::vector<PointResult> solveInSequence(const SolveSetup& study, const std::vec
       last_index = point.index;
     }
     results.push_back(result);
+    if (report.solver.status == SolverStatus::kInterrupted) break;
   }
   return results;
+}
+
+bool interrupted(const std::vector<StudyPoint>& points, const std::vector<PointResult>& results) {
+  if (results.size() < points.size()) return true;
+  for (const PointResult& r : results)
+    if (r.run.solver.status == SolverStatus::kInterrupted) return true;
+  return false;
 }
 
 int studyExitCode(const std::vector<PointResult>& points) {

@@ -15,6 +15,10 @@ class MeasureRecorder : public ForwardingObserver {
     if (report.hasIterate()) f2_[point.index] = measureValue(measure_, report.trajectory);
     ForwardingObserver::solved(point, report, result);
   }
+  void kept(const StudyPoint& point, const PointResult& result) override {
+    f2_[point.index] = measureValue(measure_, result.run);
+    ForwardingObserver::kept(point, result);
+  }
   double f2(int index) const {
     const auto it = f2_.find(index);
     return it == f2_.end() ? PointResult::kNaN : it->second;
@@ -37,13 +41,25 @@ ParetoAnchor solveParetoAnchor(const SolveSetup& setup, const ParetoMeasure& mea
   return a;
 }
 
+ParetoAnchor keptParetoAnchor(const ParetoMeasure& measure, const PointResult& row, Trajectory solution) {
+  ParetoAnchor a;
+  a.report.problem = row.run.problem;
+  a.report.solver = row.run.solver;
+  a.report.verified = row.run.verified;
+  a.report.trajectory = std::move(solution);
+  a.row.result = row;
+  a.start = measureValue(measure, row.run);
+  a.row.result.value = a.row.f2 = a.start;
+  return a;
+}
+
 std::vector<ParetoRow> solveParetoFront(const SolveSetup& setup, const ParetoMeasure& measure,
                                         const ParetoAnchor& anchor, const std::vector<StudyPoint>& points,
-                                        ContinuationObserver& observer) {
+                                        ContinuationObserver& observer, const FinishedPoints& finished) {
   if (points.empty() || points.front().index != 0) throw std::invalid_argument("a front's points start with point 0");
   MeasureRecorder recorder(measure, observer);
   const std::vector<PointResult> results = solveInSequence(
-      setup, std::vector<StudyPoint>(points.begin() + 1, points.end()), &anchor.report.trajectory, 0, recorder);
+      setup, std::vector<StudyPoint>(points.begin() + 1, points.end()), &anchor.report.trajectory, 0, recorder, finished);
   std::vector<ParetoRow> rows{anchor.row};
   for (const PointResult& r : results) rows.push_back({r, recorder.f2(r.index), false});
   markDominated(rows);

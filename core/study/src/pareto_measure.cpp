@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -53,6 +54,14 @@ ParetoMeasure parseMeasure(const TrajectoryProblem& problem, const std::string& 
 double measureValue(const ParetoMeasure& m, const Trajectory& t) {
   if (m.kind == ParetoMeasure::Kind::kParam) return t.p(m.index);
   return t.u.col(m.index).cwiseAbs().maxCoeff();
+}
+
+double measureValue(const ParetoMeasure& m, const RunSummary& run) {
+  if (m.kind == ParetoMeasure::Kind::kParam)
+    return m.index < run.params.size() ? run.params(m.index) : std::numeric_limits<double>::quiet_NaN();
+  const size_t i = static_cast<size_t>(m.index);
+  const auto peak = i < run.problem.input_names.size() ? run.input_peaks.find(run.problem.input_names[i]) : run.input_peaks.end();
+  return peak == run.input_peaks.end() ? std::numeric_limits<double>::quiet_NaN() : peak->second;
 }
 
 edit::Bounds epsilonEdit(const ParetoMeasure& m, const TrajectoryProblem& problem, double eps) {

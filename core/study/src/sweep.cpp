@@ -34,12 +34,13 @@ std::vector<WorseLocalOptimum> worseLocalOptima(const SweepSpec& spec, const std
   return worse;
 }
 
-SweepResult sweep(const SolveSetup& setup, const SweepSpec& spec, ContinuationObserver& observer) {
+SweepResult sweep(const SolveSetup& setup, const SweepSpec& spec, ContinuationObserver& observer,
+                  const FinishedPoints& finished) {
   SweepResult s;
   s.points = sweepPoints(setup.problem, spec);
   checkPoints(setup, s.points);
   SensitivityFiller filler(spec, observer);
-  s.results = solveInSequence(setup, s.points, nullptr, -1, filler);
+  s.results = solveInSequence(setup, s.points, nullptr, -1, filler, finished);
   s.worse = worseLocalOptima(spec, s.results);
   return s;
 }

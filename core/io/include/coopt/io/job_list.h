@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "coopt/stop_token.h"
+
 namespace coopt::io {
 
 struct Job {
@@ -26,8 +28,13 @@ std::string currentProgram();
 /// in order (-1 if it could not be started or was killed by a signal). Waits for the jobs'
 /// own processes only: other children of the calling program are left alone. on_done, if
 /// given, is called as each job ends.
+///
+/// Once `stop` is requested no job is started; the running ones get SIGINT once (each job
+/// runs in its own process group, so a terminal's Ctrl-C reaches them only through here,
+/// never twice) and are waited for. Jobs never started keep status -1 and get no on_done.
 std::vector<int> runJobs(const std::string& program, const std::vector<Job>& jobs, int workers,
-                         const std::function<void(size_t job, int status)>& on_done = {});
+                         const std::function<void(size_t job, int status)>& on_done = {},
+                         const StopToken& stop = {});
 
 /// `word` as one shell word: itself if it is plain, else in single quotes.
 std::string shellQuote(const std::string& word);

@@ -24,17 +24,21 @@ using JobOfStart = std::function<Job(const study::StartPlan&)>;
 
 class ProcessExecutor : public study::StartExecutor {
  public:
-  ProcessExecutor(std::string program, JobOfStart job_of, int workers)
-      : program_(std::move(program)), job_of_(std::move(job_of)), workers_(workers) {}
+  /// stop: once requested, no more starts begin and the running ones are interrupted
+  /// (runJobs); an interrupted start's outcome.json says Interrupted.
+  ProcessExecutor(std::string program, JobOfStart job_of, int workers, StopToken stop = {})
+      : program_(std::move(program)), job_of_(std::move(job_of)), workers_(workers), stop_(std::move(stop)) {}
+  /// A start never begun (stopped first) has no run and no `done` call.
   std::vector<study::StartResult> run(const std::vector<study::StartPlan>& starts,
                                       const std::function<void(const study::StartResult&)>& done) override;
-  /// Each start's outcome.json as read, in start order (empty where there was none).
+  /// Each start's outcome.json as read, in the order of the starts run (empty where there was none).
   const std::vector<std::optional<RunOutcome>>& outcomes() const { return outcomes_; }
 
  private:
   std::string program_;
   JobOfStart job_of_;
   int workers_;
+  StopToken stop_;
   std::vector<std::optional<RunOutcome>> outcomes_;
 };
 

@@ -2,8 +2,15 @@
 // the last verified point before it (a failed point is skipped over, not started from).
 // Progress and results go to an observer the caller passes: the command line's prints a
 // line and writes each point's files; nothing here prints or writes.
+//
+// Interrupts: once the setup's stop token (SolveOptions::stop) is requested, the running
+// point ends with kInterrupted (its row is the last) and no later point starts. A resumed
+// study passes the points it finished before (FinishedPoints): they are not solved again,
+// and the next point starts from a finished one's saved solution as it did from its report.
 #pragma once
 
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +27,8 @@ class ContinuationObserver {
   /// A point that could not be solved at all (a warm start the dynamics cannot evaluate):
   /// the study goes on; `result` is its Not_Solved row.
   virtual void refused(const StudyPoint& /*point*/, const std::string& /*why*/, PointResult& /*result*/) {}
+  /// A point finished by an earlier run of the study (FinishedPoints), taken as it was.
+  virtual void kept(const StudyPoint& /*point*/, const PointResult& /*result*/) {}
 };
 
 /// An observer that hands everything on to another: a study that adds to each row (a
@@ -33,6 +42,7 @@ class ForwardingObserver : public ContinuationObserver {
   void refused(const StudyPoint& point, const std::string& why, PointResult& result) override {
     next_.refused(point, why, result);
   }
+  void kept(const StudyPoint& point, const PointResult& result) override { next_.kept(point, result); }
 
  private:
   ContinuationObserver& next_;
@@ -42,11 +52,23 @@ class ForwardingObserver : public ContinuationObserver {
 /// found before anything is solved. Throws std::invalid_argument naming the point.
 void checkPoints(const SolveSetup& study, const std::vector<StudyPoint>& points);
 
+/// The points an earlier, interrupted run of the study finished: their rows as it wrote them,
+/// and the saved solution of a verified one (read when a later point starts from it).
+struct FinishedPoints {
+  std::map<int, PointResult> rows;  ///< by point index
+  std::function<Trajectory(int index)> solution;
+};
+
 /// Solves `points` in order. The first starts from `start` (the solution of point
 /// `start_index`), or from the setup's own start when null. Throws std::invalid_argument if
 /// Ipopt refuses an option (bad input, the same for every point, found on the first).
+/// Interrupted, it returns the rows up to the interrupted point's (see the file comment).
 std::vector<PointResult> solveInSequence(const SolveSetup& study, const std::vector<StudyPoint>& points,
-                                         const Trajectory* start, int start_index, ContinuationObserver& observer);
+                                         const Trajectory* start, int start_index, ContinuationObserver& observer,
+                                         const FinishedPoints& finished = {});
+
+/// True unless every point has a row that ended by itself (none interrupted or missing).
+bool interrupted(const std::vector<StudyPoint>& points, const std::vector<PointResult>& results);
 
 /// The status of a whole study as an exit status: 0 if every point is verified, 1 if any
 /// solve failed, else 3 if any failed its verification.

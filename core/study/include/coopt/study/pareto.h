@@ -28,7 +28,14 @@ ParetoAnchor solveParetoAnchor(const SolveSetup& setup, const ParetoMeasure& mea
 /// Solves points[1..] (points[0] is the anchor) in sequence from the anchor's solution,
 /// measures each one's F2 and marks the dominated rows. rows[0] is the anchor's. `observer`
 /// sees each point as it is solved (the anchor is not shown again). Throws like solveInSequence.
+/// A resumed front passes the points it finished before; interrupted, the rows stop at the
+/// interrupted point (continuation.h).
 std::vector<ParetoRow> solveParetoFront(const SolveSetup& setup, const ParetoMeasure& measure, const ParetoAnchor& anchor,
-                                        const std::vector<StudyPoint>& points, ContinuationObserver& observer);
+                                        const std::vector<StudyPoint>& points, ContinuationObserver& observer,
+                                        const FinishedPoints& finished = {});
+
+/// The anchor of a resumed front from what its first run kept: point 0's row and its saved
+/// solution (a verified point 0 only).
+ParetoAnchor keptParetoAnchor(const ParetoMeasure& measure, const PointResult& row, Trajectory solution);
 
 }  // namespace coopt::study

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "coopt/study/problem_edit.h"
+#include "coopt/study/solve_report.h"
 #include "coopt/trajectory_problem.h"
 
 namespace coopt::study {
@@ -32,6 +33,9 @@ ParetoMeasure parseMeasure(const TrajectoryProblem& problem, const std::string& 
 
 /// F2 of a solution.
 double measureValue(const ParetoMeasure& measure, const Trajectory& trajectory);
+/// The same from a run's summary (its params and input peaks, the same numbers); NaN
+/// where the run has no iterate.
+double measureValue(const ParetoMeasure& measure, const RunSummary& run);
 
 /// The edit that imposes F2 <= eps on `problem`, intersected with the bounds it already
 /// has. Throws std::invalid_argument if no value then satisfies them (eps below the

@@ -28,8 +28,11 @@ struct SweepResult {
 
 /// Plans, checks and solves the sweep on `setup` (throws std::invalid_argument for a bad
 /// spec or a point that does not apply, before anything is solved). `observer` sees each
-/// point as it is solved, its sensitivity already set.
-SweepResult sweep(const SolveSetup& setup, const SweepSpec& spec, ContinuationObserver& observer);
+/// point as it is solved, its sensitivity already set. A resumed sweep passes the points it
+/// finished before (their rows' sensitivities set); interrupted, results stop at the
+/// interrupted point (continuation.h).
+SweepResult sweep(const SolveSetup& setup, const SweepSpec& spec, ContinuationObserver& observer,
+                  const FinishedPoints& finished = {});
 
 /// The points of `results` worse than an earlier verified one with a tighter bound (see
 /// WorseLocalOptimum); empty unless eachPointLooser(spec).
