@@ -10,7 +10,7 @@ namespace coopt {
 namespace {
 
 // Reached by the handler without touching the token's shared pointer; the token returned
-// by installInterruptHandlers, kept in a static, keeps it alive.
+// by installInterruptHandlers, never destroyed, keeps it alive (a signal can come during exit).
 std::atomic<bool>* g_stop = nullptr;
 
 // Only async-signal-safe calls: a lock-free exchange, write(2) and _exit(2).
@@ -24,9 +24,9 @@ extern "C" void onInterrupt(int) {
 }  // namespace
 
 StopToken installInterruptHandlers() {
-  static const StopToken token = StopToken::create();
+  static const StopToken* const token = new StopToken(StopToken::create());
   if (!g_stop) {
-    g_stop = token.flag();
+    g_stop = token->flag();
     struct sigaction action {};
     action.sa_handler = onInterrupt;
     sigemptyset(&action.sa_mask);
@@ -34,7 +34,7 @@ StopToken installInterruptHandlers() {
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
   }
-  return token;
+  return *token;
 }
 
 }  // namespace coopt
