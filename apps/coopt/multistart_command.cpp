@@ -107,10 +107,7 @@ int runMultistart(const ProblemRegistry& registry, SolveArgs args, const Multist
       if (!outcomes[static_cast<size_t>(plan.index)]) to_run.push_back(plan);
     }
     if (!m.resume) writeStudyManifest(dir, manifestOf(args, m));
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "coopt: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {  // the folder cannot be written
+  } catch (const std::exception& e) {  // another study, or a folder that cannot be written
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
