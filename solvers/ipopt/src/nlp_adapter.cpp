@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <utility>
 
 namespace coopt {
 namespace {
@@ -42,10 +43,11 @@ class ScopedTimer {
 
 }  // namespace
 
-NlpAdapter::NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling)
+NlpAdapter::NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling, StopToken stop)
     : nlp_(nlp),
       exact_hessian_(exact_hessian),
       scaling_(scaling),
+      stop_(std::move(stop)),
       variable_scale_(scaling ? scaling->variables : Eigen::VectorXd::Ones(nlp.numVariables())),
       physical_z_(nlp.numVariables()) {}
 
@@ -157,6 +159,14 @@ bool NlpAdapter::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_
   use_g_scaling = true;
   std::copy_n(scaling_->constraints.data(), m, g_scaling);
   return true;
+}
+
+bool NlpAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
+                                       Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                       Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                       Ipopt::IpoptCalculatedQuantities*) {
+  if (stop_.stopRequested()) stopped_ = true;
+  return !stopped_;
 }
 
 void NlpAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
