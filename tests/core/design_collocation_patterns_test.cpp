@@ -2,6 +2,10 @@
 // the plant's and costs' structure, not from values at a random point: a plant whose
 // branch is switched off wherever a point within the bounds would be drawn keeps the
 // entries that branch needs, and passes the derivative check where it is switched on.
+// With the sampled patterns this replaced (one point within the bounds), the same check of
+// the switched rail at q in [9.6, 9.9] failed: Jacobian error 0.947 at d(defect of qd,
+// interval 0)/d(q at node 0), exact 0 against a difference of 0.947, and Hessian error 1.0 at
+// d2L/d(qd at node 0)d(q at node 0), exact 0 against 0.533.
 #include <memory>
 #include <random>
 #include <string>
