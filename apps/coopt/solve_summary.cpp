@@ -141,10 +141,9 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
         << format("%.3g", r.residual.sum) << " over " << r.residual.per_interval.size() << " intervals; largest defect "
         << format("%.3g", r.max_defect) << "\n";
   }
-  const bool headline_ok = r.verification.finite && r.headline_error <= p.headline_tolerance;
   out << "verification  " << p.headline_state << " max deviation " << format("%.3g", r.headline_error) << " "
       << p.headline_unit << " (tolerance " << format("%.1g", p.headline_tolerance)
-      << "): " << (headline_ok ? "PASSED" : "FAILED") << "\n";
+      << "): " << (r.resimulationPassed() ? "PASSED" : "FAILED") << "\n";
   printBoundCheck(out, r.bounds, p.bound_tolerance);
   Eigen::Index worst = 0;
   const double final_max = r.verification.final_state_error.maxCoeff(&worst);
@@ -154,7 +153,7 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
 std::string whyNotVerified(const study::SolveReport& r) {
   const study::ProblemIdentity& p = r.problem;
   std::string why;
-  if (!r.verification.finite || !(r.headline_error <= p.headline_tolerance))
+  if (!r.resimulationPassed())
     why = "the re-simulated trajectory deviates from the collocation by more than the problem's tolerance";
   const BoundCheck& b = r.bounds;
   const auto add = [&](const BoundViolation& v, double tolerance, const char* where) {

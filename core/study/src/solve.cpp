@@ -73,8 +73,7 @@ void verify(const TrajectoryProblem& problem, DesignCollocation& nlp, const doub
   if (problem.drawing) r.frames = drawFrames(problem.drawing, collocated);
   r.headline_error = r.verification.max_state_error(problem.headline_state);
   r.bounds = checkBounds(problem, nlp, z, r.verification);
-  r.verified = r.verification.finite && r.headline_error <= problem.headline_tolerance &&
-               r.bounds.passed(problem.bound_tolerance);
+  r.verified = r.resimulationPassed() && r.bounds.passed(problem.bound_tolerance);
 }
 
 }  // namespace

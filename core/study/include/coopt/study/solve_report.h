@@ -84,6 +84,8 @@ struct SolveReport {
   std::optional<DerivativeCheck> derivatives_at_start, derivatives_at_solution;
 
   bool hasIterate() const { return trajectory.numKnots() > 0; }
+  /// The re-simulation's own check: finite, and headline_error within the problem's tolerance.
+  bool resimulationPassed() const { return verification.finite && headline_error <= problem.headline_tolerance; }
   /// Converged and verified: a result to keep.
   bool good() const { return solver.converged() && verified; }
 };
