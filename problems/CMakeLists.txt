@@ -4,6 +4,8 @@
 function(coopt_add_problem name)
   cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
   add_library(coopt_problem_${name} ${ARG_SOURCES})
+  # Linked into the Python module, a shared object, as well as into programs.
+  set_target_properties(coopt_problem_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_library(coopt::problem_${name} ALIAS coopt_problem_${name})
   target_include_directories(coopt_problem_${name} PUBLIC ${PROJECT_SOURCE_DIR}/problems)
   target_link_libraries(coopt_problem_${name} PUBLIC coopt::core PRIVATE coopt_warnings)
@@ -29,6 +31,7 @@ configure_file(builtin_problems.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_probl
 
 add_library(coopt_problems ${CMAKE_CURRENT_BINARY_DIR}/builtin_problems.cpp)
 add_library(coopt::problems ALIAS coopt_problems)
+set_target_properties(coopt_problems PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(coopt_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coopt_problems PUBLIC coopt::core)
 foreach(name IN LISTS problem_names)

@@ -97,6 +97,29 @@ foreach(kind multistart sweep pareto)
 endforeach()
 set_tests_properties(cli.interrupt cli.resume_multistart cli.resume_sweep cli.resume_pareto PROPERTIES TIMEOUT 600)
 
+# The Python package (apps/python): each tests/python/test_*.py a test, by pytest with the
+# figures' python3, the built package first on its path, compared with this build's coopt.
+# Then the worked example, and the package installed under a prefix.
+if(COOPT_BUILD_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  set(python_environment "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "COOPT=$<TARGET_FILE:coopt>"
+      "COOPT_EXAMPLE_PLUGIN=$<TARGET_FILE:coopt_example_pendulum>" "PYTHONDONTWRITEBYTECODE=1")
+  set(python_test_names "")
+  foreach(test_file IN LISTS python_tests)
+    get_filename_component(stem ${test_file} NAME_WE)
+    string(REGEX REPLACE "^test_" "" stem ${stem})
+    add_test(NAME python.${stem} COMMAND ${COOPT_PYTHON} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    list(APPEND python_test_names python.${stem})
+  endforeach()
+  add_test(NAME examples.python COMMAND ${COOPT_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/bat_perch.py
+           --out ${CMAKE_CURRENT_BINARY_DIR}/python_example)
+  add_test(NAME python.install COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPYTHON=${COOPT_PYTHON}
+           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/python_install -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.cmake)
+  list(APPEND python_test_names examples.python python.install)
+  set_tests_properties(${python_test_names} PROPERTIES ENVIRONMENT "${python_environment}" LABELS python TIMEOUT 900)
+endif()
+
 set_tests_properties(cli.runs cli.studies cli.failures cli.plugins cli.terms cli.multistart cli.interrupt cli.resume_multistart
                      cli.resume_sweep cli.resume_pareto PROPERTIES LABELS cli)
 set_tests_properties(examples.solve_program PROPERTIES LABELS example)

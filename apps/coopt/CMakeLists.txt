@@ -7,7 +7,7 @@ if(NOT COOPT_PYTHON)
 endif()
 # The command line only: argument parsing, printing, exit codes. Solving is coopt::study's,
 # files and settings text coopt::io's.
-add_executable(coopt main.cpp solve_args.cpp solve_summary.cpp problem_description.cpp plot_runner.cpp
+add_executable(coopt main.cpp solve_args.cpp plot_runner.cpp
                multistart_command.cpp multistart_report.cpp study_merge.cpp sweep_command.cpp study_jobs.cpp
                pareto_command.cpp point_files.cpp job_hint.cpp interrupt.cpp
                study_manifest.cpp study_resume.cpp)

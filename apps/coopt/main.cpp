@@ -30,6 +30,8 @@
 
 #include "builtin_problems.h"
 #include "coopt/io/outcome_file.h"
+#include "coopt/io/problem_description.h"
+#include "coopt/io/solve_summary.h"
 #include "coopt/io/solution_files.h"
 #include "coopt/plugin.h"
 #include "coopt/random_guess.h"
@@ -38,9 +40,7 @@
 #include "interrupt.h"
 #include "multistart_command.h"
 #include "plot_runner.h"
-#include "problem_description.h"
 #include "solve_args.h"
-#include "solve_summary.h"
 #include "study_commands.h"
 #include "study_merge.h"
 
@@ -71,7 +71,7 @@ int listProblems(const coopt::ProblemRegistry& registry) {
   int status = kSolved;
   for (const coopt::ProblemEntry& e : registry.entries()) {
     try {
-      std::cout << e.name << "  (" << coopt::sizesLine(validProblem(e)) << ")  " << e.summary << "\n";
+      std::cout << e.name << "  (" << coopt::io::sizesLine(validProblem(e)) << ")  " << e.summary << "\n";
     } catch (const std::invalid_argument& error) {
       std::cerr << "coopt: " << error.what() << "\n";
       status = kBadInput;
@@ -87,7 +87,7 @@ int describe(const coopt::ProblemRegistry& registry, const std::string& name) {
     return kBadInput;
   }
   try {
-    coopt::describeProblem(std::cout, validProblem(*entry));
+    coopt::io::describeProblem(std::cout, validProblem(*entry));
   } catch (const std::invalid_argument& error) {
     std::cerr << "coopt: " << error.what() << "\n";
     return kBadInput;
@@ -150,7 +150,7 @@ int finishSolve(const coopt::study::SolveReport& report, const coopt::SolveArgs&
     return kSolverFailed;
   }
   if (!report.verified) {
-    std::cerr << "coopt: " << coopt::whyNotVerified(report) << "; " << a.out << "/solution.json left unchanged\n";
+    std::cerr << "coopt: " << coopt::io::whyNotVerified(report) << "; " << a.out << "/solution.json left unchanged\n";
     reportFailure(report, a.out);
     return kVerificationFailed;
   }
@@ -182,7 +182,7 @@ int solve(const coopt::ProblemRegistry& registry, const coopt::SolveArgs& a, con
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  coopt::printSummary(std::cout, report);
+  coopt::io::printSummary(std::cout, report);
   if (report.solver.status == coopt::SolverStatus::kInvalidOption) {
     std::cerr << "coopt: " << report.solver.message << "\n";
     return kBadInput;

@@ -110,13 +110,10 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
     return anchor.row.result.converged() ? kVerificationFailed : kSolverFailed;
   }
   const double start = anchor.start;
-  const double end = spec.to ? *spec.to : study::defaultFrontEnd(measure, problem, start);
+  double end = start;
   std::vector<StudyPoint> points;
   try {
-    if (!(end < start))
-      throw std::invalid_argument((spec.to ? "--to " + number(end) : "the front's end, " + number(end) + unit + ",") +
-                                  " is not below " + measure.name + " at the unconstrained optimum, " +
-                                  number(start) + unit + ": there is no front to trace");
+    end = study::frontEnd(measure, problem, start, spec.to, "--to");
     points = study::paretoPoints(problem, measure, start, end, spec.points);
     study::checkPoints(setup, points);
   } catch (const std::invalid_argument& e) {

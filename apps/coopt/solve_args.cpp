@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "coopt/io/settings.h"
-#include "coopt/io/solution_reader.h"
 
 namespace coopt {
 void addSolveOptions(CLI::App& c, SolveArgs& a) {
@@ -39,30 +38,6 @@ void addSolveOptions(CLI::App& c, SolveArgs& a) {
              "check every derivative of the NLP against finite differences where the solve starts and ends");
   c.add_option("--ipopt", a.raw, "any Ipopt option, NAME=VALUE (repeatable)")
       ->allow_extra_args(false);  // one NAME=VALUE per --ipopt, so it never eats the problem name
-}
-
-study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs& a) {
-  const ProblemEntry* entry = registry.find(a.problem);
-  if (!entry) throw std::invalid_argument("unknown problem '" + a.problem + "' (coopt list shows the problems)");
-  study::SolveSetup s{entry->make(), {}};
-  s.options.ipopt = a.ipopt;
-  std::vector<io::Setting> settings;
-  if (!a.config.empty()) settings = io::readConfigFile(a.config);
-  for (const std::string& text : a.set) settings.push_back(io::parseSetting(text));
-  io::applySettings(settings, s);
-  CollocationOptions c = study::collocationOf(s.problem, s.options);
-  if (a.knots > 0) c.knots = a.knots;
-  if (!a.transcription.empty()) c.transcription = parseTranscription(a.transcription);
-  if (!a.formulation.empty()) c.formulation = parseFormulation(a.formulation);
-  if (!a.time_steps.empty()) c.time_steps = parseTimeSteps(a.time_steps);
-  if (!a.quadrature.empty()) c.quadrature = parseQuadrature(a.quadrature);
-  if (a.bound_midpoints) c.bound_midpoints = true;
-  s.options.collocation = c;
-  for (const std::string& r : a.raw) s.options.ipopt.raw.push_back(parseRawOption(r));
-  if (!a.init.empty()) s.options.warm_start = io::readSolutionTrajectory(a.init, s.problem);
-  s.options.check_derivatives = a.check_derivatives;
-  s.options.stop = a.stop;
-  return s;
 }
 
 SolveArgs portable(const SolveArgs& args) {

@@ -10,37 +10,28 @@
 
 #include <CLI/CLI.hpp>
 
-#include "coopt/ipopt_options.h"
+#include "coopt/io/solve_request.h"
 #include "coopt/problem_registry.h"
-#include "coopt/stop_token.h"
 #include "coopt/study/solve.h"
 
 namespace coopt {
 
-struct SolveArgs {
-  std::string problem, out = "results";
+/// A solve's request (coopt/io/solve_request.h) and what only the command line has.
+struct SolveArgs : io::SolveRequest {
+  std::string out = "results";
   std::vector<std::string> plugins;  ///< shared libraries of problems
-  int knots = 0;                     ///< 0: the problem's
-  std::string transcription, formulation, time_steps, quadrature;  ///< empty: the problem's
-  IpoptOptions ipopt;
-  std::vector<std::string> raw;  ///< --ipopt NAME=VALUE
   bool plot = false;
-  std::string init;              ///< a solution.json to start from
-  std::string config;            ///< a JSON file of settings
-  std::vector<std::string> set;  ///< KEY=VALUE settings, after the config file's
-  bool bound_midpoints = false;    ///< CollocationOptions::bound_midpoints
-  bool check_derivatives = false;  ///< finite-difference check where the solve starts and ends
-  StopToken stop;                  ///< the interrupt handlers' (interrupt.h); never an argument
 };
 
 /// Declares the problem name, --plugin, the collocation, settings, warm-start and Ipopt
 /// options on `command` (not --out or --plot, which each command words its own way).
 void addSolveOptions(CLI::App& command, SolveArgs& args);
 
-/// The problem with its settings applied, and the options to solve it (collocation, Ipopt,
-/// the warm start if --init was given). Throws std::invalid_argument naming what is wrong
-/// (unknown problem, a bad setting or option, an --init file that does not fit).
-study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs& args);
+/// io::prepareSolve of the request (the problem with its settings, collocation, Ipopt
+/// options and --init warm start); throws std::invalid_argument naming what is wrong.
+inline study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveArgs& args) {
+  return io::prepareSolve(registry, args);
+}
 
 /// `args` with --plugin and --config made absolute, so they mean the same from anywhere (a
 /// job's command line, a resume from another folder).

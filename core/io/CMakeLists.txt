@@ -7,9 +7,12 @@ coopt_add_library(coopt_io io SOURCES
   src/multistart_file.cpp
   src/outcome_file.cpp
   src/outcome_reader.cpp
+  src/problem_description.cpp
   src/settings.cpp
   src/solution_files.cpp
   src/solution_reader.cpp
+  src/solve_request.cpp
+  src/solve_summary.cpp
   src/start_executors.cpp
   src/study_table.cpp)
 target_link_libraries(coopt_io PUBLIC coopt::study PRIVATE nlohmann_json::nlohmann_json)

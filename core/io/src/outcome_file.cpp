@@ -112,4 +112,11 @@ void writeOutcomeFile(const study::RunSummary& run, int exit_code, const Labels&
   writeFileAtomically((fs::path(directory) / "outcome.json").string(), outcomeJson(run, exit_code, labels).dump(2) + "\n");
 }
 
+int solveExitCode(const study::SolveReport& r) {
+  if (r.solver.status == SolverStatus::kInterrupted) return 130;
+  const auto wrong = [](const std::optional<DerivativeCheck>& check) { return check && !check->passed(); };
+  if (wrong(r.derivatives_at_start) || wrong(r.derivatives_at_solution) || !r.solver.converged()) return 1;
+  return r.verified ? 0 : 3;
+}
+
 }  // namespace coopt::io

@@ -212,15 +212,17 @@ std::string toCsv(const SolveReport& s) {
 
 }  // namespace
 
+std::string solutionDocument(const SolveReport& report) { return toJson(report).dump(1) + "\n"; }
+
 void writeSolutionFiles(const SolveReport& record, const std::string& directory) {
   makeOutputDirectory(directory);
-  writeFileAtomically((fs::path(directory) / "solution.json").string(), toJson(record).dump(1) + "\n");
+  writeFileAtomically((fs::path(directory) / "solution.json").string(), solutionDocument(record));
   writeFileAtomically((fs::path(directory) / "trajectory.csv").string(), toCsv(record));
 }
 
 void writeFailedSolution(const SolveReport& record, const std::string& directory) {
   makeOutputDirectory(directory);
-  writeFileAtomically((fs::path(directory) / "failed.json").string(), toJson(record).dump(1) + "\n");
+  writeFileAtomically((fs::path(directory) / "failed.json").string(), solutionDocument(record));
 }
 
 }  // namespace coopt::io

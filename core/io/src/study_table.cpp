@@ -54,8 +54,7 @@ std::vector<double> objectiveSlopes(const std::vector<PointResult>& p) {
   return slope;
 }
 
-void writeSweepTable(const std::string& path, const StudyColumns& c, const SweepSpec& spec,
-                     const std::vector<PointResult>& points) {
+std::string sweepTable(const StudyColumns& c, const SweepSpec& spec, const std::vector<PointResult>& points) {
   const std::vector<double> slope = objectiveSlopes(points);
   std::ostringstream s;
   s << "index,param,mode,value,value_display,display_unit,display_scale,status,verified,objective_name,"
@@ -70,11 +69,10 @@ void writeSweepTable(const std::string& path, const StudyColumns& c, const Sweep
       << number(p.run.final_time) << paramFields(c, p) << "," << p.run.solver.iterations << "," << number(p.run.solver.wall_time) << ","
       << p.warm_from << "," << number(slope[i]) << "," << number(p.sensitivity) << "\n";
   }
-  writeFileAtomically(path, s.str());
+  return s.str();
 }
 
-void writeParetoTable(const std::string& path, const StudyColumns& c, const ParetoMeasure& m,
-                      const std::vector<ParetoRow>& rows) {
+std::string paretoTable(const StudyColumns& c, const ParetoMeasure& m, const std::vector<ParetoRow>& rows) {
   const bool param = m.kind == ParetoMeasure::Kind::kParam;
   const double scale = param ? c.param_display_scale : 1.0;
   const std::string display_unit = param ? c.param_unit : m.unit;
@@ -92,7 +90,17 @@ void writeParetoTable(const std::string& path, const StudyColumns& c, const Pare
       << c.param_unit << "," << number(c.param_display_scale) << "," << number(p.run.final_time) << paramFields(c, p)
       << "," << p.run.solver.iterations << "," << number(p.run.solver.wall_time) << "," << p.warm_from << "\n";
   }
-  writeFileAtomically(path, s.str());
+  return s.str();
+}
+
+void writeSweepTable(const std::string& path, const StudyColumns& columns, const SweepSpec& spec,
+                     const std::vector<PointResult>& points) {
+  writeFileAtomically(path, sweepTable(columns, spec, points));
+}
+
+void writeParetoTable(const std::string& path, const StudyColumns& columns, const ParetoMeasure& measure,
+                      const std::vector<ParetoRow>& rows) {
+  writeFileAtomically(path, paretoTable(columns, measure, rows));
 }
 
 }  // namespace coopt::io

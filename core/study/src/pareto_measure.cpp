@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -207,6 +208,21 @@ double defaultFrontEnd(const ParetoMeasure& m, const TrajectoryProblem& problem,
     }
   }
   return std::isnan(lower) ? end : std::max(end, lower);
+}
+
+double frontEnd(const ParetoMeasure& m, const TrajectoryProblem& problem, double unconstrained, std::optional<double> to,
+                const std::string& to_name) {
+  const double end = to ? *to : defaultFrontEnd(m, problem, unconstrained);
+  if (end < unconstrained) return end;
+  const auto number = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return std::string(buf);
+  };
+  const std::string unit = m.unit.empty() ? "" : " " + m.unit;
+  throw std::invalid_argument((to ? to_name + " " + number(end) : "the front's end, " + number(end) + unit + ",") +
+                              " is not below " + m.name + " at the unconstrained optimum, " + number(unconstrained) +
+                              unit + ": there is no front to trace");
 }
 
 }  // namespace coopt::study

@@ -23,6 +23,11 @@ struct RunOutcome {
   study::RunSummary run;
 };
 
+/// The exit status `coopt solve` ends with for this report, which outcome.json records: 0
+/// converged and verified, 1 the solver failed or the NLP's derivatives disagree with finite
+/// differences, 3 converged but not verified, 130 interrupted.
+int solveExitCode(const study::SolveReport& report);
+
 /// Writes DIR/outcome.json atomically (creating DIR): problem, status, exit_code, verified,
 /// objective (with its name, SI and display units and scale), final_time, iterations,
 /// wall_time, params {name: SI value}, param_bounds {name: [lo, hi]}, param_unit,

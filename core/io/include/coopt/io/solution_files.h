@@ -14,6 +14,10 @@
 
 namespace coopt::io {
 
+/// The text of DIR/solution.json (or failed.json) for `report`, byte for byte: what
+/// Python's coopt.Result holds and a warm start reads back (solution_reader.h).
+std::string solutionDocument(const study::SolveReport& report);
+
 /// Creates DIR if needed; throws std::runtime_error naming the path that failed.
 void writeSolutionFiles(const study::SolveReport& report, const std::string& directory);
 

@@ -26,6 +26,9 @@ std::vector<double> objectiveSlopes(const std::vector<study::PointResult>& point
 /// objective_display_scale, objective (SI), t_f, one column per
 /// parameter (SI), iterations, wall_time, warm_from, fd_slope and sensitivity (both dJ*/dP,
 /// SI: from the curve, and from the solver's report).
+/// The same table as text (what Python's coopt.sweep returns beside its rows).
+std::string sweepTable(const StudyColumns& columns, const study::SweepSpec& spec,
+                       const std::vector<study::PointResult>& points);
 void writeSweepTable(const std::string& path, const StudyColumns& columns, const study::SweepSpec& spec,
                      const std::vector<study::PointResult>& points);
 
@@ -33,6 +36,9 @@ void writeSweepTable(const std::string& path, const StudyColumns& columns, const
 /// objective_display_unit, objective_display_scale, f1 (SI),
 /// f2_name, f2 (SI), f2_unit, f2_display, f2_display_unit, display_unit, display_scale (of
 /// the parameters), t_f, one column per parameter (SI), iterations, wall_time, warm_from.
+/// The same table as text.
+std::string paretoTable(const StudyColumns& columns, const study::ParetoMeasure& measure,
+                        const std::vector<study::ParetoRow>& rows);
 void writeParetoTable(const std::string& path, const StudyColumns& columns, const study::ParetoMeasure& measure,
                       const std::vector<study::ParetoRow>& rows);
 

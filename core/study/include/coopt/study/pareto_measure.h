@@ -13,6 +13,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,5 +60,11 @@ ProblemEdit epsilonEdit(const ParetoMeasure& measure, const TrajectoryProblem& p
 /// if higher; for a boundary or integral constraint, 10 % of its unconstrained value or its
 /// lower bound if higher. Give --to where these guesses do not fit.
 double defaultFrontEnd(const ParetoMeasure& measure, const TrajectoryProblem& problem, double unconstrained);
+
+/// The front's last epsilon: `to` if given (`to_name` says how the caller spells it, e.g.
+/// "--to"), else defaultFrontEnd. Throws std::invalid_argument when it is not below F2 at
+/// the unconstrained optimum, `unconstrained`: there is then no front to trace.
+double frontEnd(const ParetoMeasure& measure, const TrajectoryProblem& problem, double unconstrained,
+                std::optional<double> to, const std::string& to_name);
 
 }  // namespace coopt::study

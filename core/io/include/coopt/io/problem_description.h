@@ -1,11 +1,13 @@
-// problem_description.h: what `coopt list` and `coopt describe` print about a problem.
+// coopt/io/problem_description.h: what `coopt list` and `coopt describe` print about a
+// problem, and what Python's coopt.describe(name) returns.
 #pragma once
 
 #include <ostream>
+#include <string>
 
 #include "coopt/trajectory_problem.h"
 
-namespace coopt {
+namespace coopt::io {
 
 /// "12 states, 3 inputs, 3 parameters".
 std::string sizesLine(const TrajectoryProblem& problem);
@@ -14,4 +16,4 @@ std::string sizesLine(const TrajectoryProblem& problem);
 /// defaults and description.
 void describeProblem(std::ostream& out, const TrajectoryProblem& problem);
 
-}  // namespace coopt
+}  // namespace coopt::io

@@ -1,11 +1,11 @@
-#include "solve_summary.h"
+#include "coopt/io/solve_summary.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-namespace coopt {
+namespace coopt::io {
 namespace {
 
 std::string format(const char* fmt, double v) {
@@ -233,4 +233,4 @@ std::string whyNotVerified(const study::SolveReport& r) {
   return why.empty() ? "the verification failed" : why;
 }
 
-}  // namespace coopt
+}  // namespace coopt::io

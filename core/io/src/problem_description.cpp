@@ -1,4 +1,4 @@
-#include "problem_description.h"
+#include "coopt/io/problem_description.h"
 
 #include "coopt/io/settings.h"
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace coopt {
+namespace coopt::io {
 namespace {
 
 std::string number(double v) {
@@ -134,8 +134,8 @@ void describeProblem(std::ostream& out, const TrajectoryProblem& p) {
       << " " << p.headline_unit << " of the re-simulation; bounds kept to 1e-08 at the nodes and to "
       << number(p.bound_tolerance) << " between them, of each typical magnitude\n";
   out << "settings (--set KEY=VALUE):";
-  for (const std::string& key : io::settingKeys(p)) out << " " << key;
+  for (const std::string& key : settingKeys(p)) out << " " << key;
   out << "\n";
 }
 
-}  // namespace coopt
+}  // namespace coopt::io

@@ -1,0 +1,45 @@
+// coopt/io/solve_request.h: one solve asked for by name and text, as every front end asks
+// for it: the command line's `coopt solve NAME --knots 41 --set KEY=VALUE ...` and
+// Python's `coopt.solve(name, knots=41, ...)` fill the same request, and prepareSolve turns
+// it into a problem with its options, so both solve the same thing from the same words.
+//
+//   coopt::io::SolveRequest request;
+//   request.problem = "bat_perch";
+//   request.set = {"bounds.alpha_m=0.01:0.05"};
+//   coopt::study::SolveSetup setup = coopt::io::prepareSolve(coopt::builtinProblems(), request);
+//
+// Order: the config file's settings, then each of `set`, then the collocation fields, then
+// the Ipopt fields and the raw options, then the warm start (read for the edited problem).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "coopt/ipopt_options.h"
+#include "coopt/problem_registry.h"
+#include "coopt/stop_token.h"
+#include "coopt/study/solve.h"
+
+namespace coopt::io {
+
+struct SolveRequest {
+  std::string problem;  ///< a name in the registry
+  int knots = 0;        ///< 0: the problem's
+  std::string transcription, formulation, time_steps, quadrature;  ///< empty: the problem's
+  IpoptOptions ipopt;
+  std::vector<std::string> raw;  ///< Ipopt options as NAME=VALUE, after `ipopt`
+  std::string init;              ///< a solution.json to start from
+  std::string init_document;     ///< or its text (io::solutionDocument); not both
+  std::string config;            ///< a JSON file of settings
+  std::vector<std::string> set;  ///< KEY=VALUE settings, after the config file's
+  bool bound_midpoints = false;    ///< CollocationOptions::bound_midpoints
+  bool check_derivatives = false;  ///< finite-difference check where the solve starts and ends
+  StopToken stop;                  ///< the caller's; never text
+};
+
+/// The problem with its settings applied, and the options to solve it. Throws
+/// std::invalid_argument naming what is wrong (unknown problem, a bad setting or option, a
+/// warm start that does not fit).
+study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveRequest& request);
+
+}  // namespace coopt::io

@@ -1,0 +1,45 @@
+"""The GIL is released while solving, and Ctrl-C interrupts a solve cleanly."""
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+import coopt
+
+
+def test_ctrl_c_raises_keyboard_interrupt_at_the_next_iteration(tmp_path):
+    full = coopt.solve("bat_perch", knots=161)
+    # A real SIGINT, as Ctrl-C sends, while the same solve runs (a second into its several).
+    timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt) as raised:
+        coopt.solve("bat_perch", knots=161).save(tmp_path)
+    timer.join()
+    assert not os.listdir(tmp_path)  # nothing written
+    # Stopped at an iteration, not run to the end and interrupted afterwards.
+    last = raised.value.result
+    assert last is not None and last.status == "Interrupted" and not last.good
+    assert 0 < last.iterations < full.iterations
+    assert coopt.solve("mass_rail").good  # and the next solve runs as usual
+
+
+def test_other_threads_run_while_solving():
+    ticks = []
+    running = threading.Event()
+    running.set()
+
+    def count():
+        while running.is_set():
+            ticks.append(1)
+            time.sleep(0.001)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    before = len(ticks)
+    coopt.solve("bat_perch")
+    during = len(ticks) - before
+    running.clear()
+    counter.join()
+    assert during > 10  # held, the GIL would let it tick once at most
