@@ -10,18 +10,17 @@ import coopt
 
 
 def test_ctrl_c_raises_keyboard_interrupt_at_the_next_iteration(tmp_path):
-    full = coopt.solve("bat_perch", knots=161)
-    # A real SIGINT, as Ctrl-C sends, while the same solve runs (a second into its several).
+    # A real SIGINT, as Ctrl-C sends, a second into a solve of about 3 s (99 iterations).
     timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     with pytest.raises(KeyboardInterrupt) as raised:
-        coopt.solve("bat_perch", knots=161).save(tmp_path)
+        coopt.solve("bat_perch", knots=321).save(tmp_path)
     timer.join()
     assert not os.listdir(tmp_path)  # nothing written
     # Stopped at an iteration, not run to the end and interrupted afterwards.
     last = raised.value.result
     assert last is not None and last.status == "Interrupted" and not last.good
-    assert 0 < last.iterations < full.iterations
+    assert 0 < last.iterations < 99
     assert coopt.solve("mass_rail").good  # and the next solve runs as usual
 
 

@@ -21,10 +21,11 @@ def test_edits_solve_what_set_solves(cli, tmp_path):
     assert r.params["mass"] == 1.5
     assert without_timing(r.document) == without_timing((tmp_path / "solution.json").read_text())
     # Rest to rest over distance d with |F| <= F_max: t_f = 2 sqrt(d m / F_max), and the
-    # reference is that at the lightest mass, the free optimum.
+    # reference is that at the lightest mass, the free optimum. The default 21 knots miss
+    # the bang-bang switch by 0.2 %.
     m_lo = coopt.problem("mass_rail").param_bounds()["mass"][0]
-    assert r.final_time == pytest.approx(r.document["reference"]["objective"] * (1.5 / m_lo) ** 0.5, rel=1e-6)
-    assert "param.mass" in p.keys() and "mass in [1.5, 1.5]" in p.describe()
+    assert r.final_time == pytest.approx(r.document["reference"]["objective"] * (1.5 / m_lo) ** 0.5, rel=3e-3)
+    assert "param.mass" in p.keys() and "mass [kg]  in [1.5, 1.5]" in p.describe()
 
 
 @pytest.mark.parametrize("key,value", [("bounds.nonesuch", (0, 1)), ("param.mass", "heavy"),

@@ -54,14 +54,14 @@ def test_the_result_equals_the_command_lines_solution_json(bat, tmp_path):
 
 
 def test_options_mean_what_the_flags_mean(cli, tmp_path):
-    options = dict(knots=21, transcription="lgl4", time_steps="free", settings={"final.x": 1.5}, tol=1e-9,
+    options = dict(knots=21, transcription="lgl4", formulation="augmented", settings={"bounds.drop": (0.2, 1.5)}, tol=1e-9,
                    ipopt={"mu_strategy": "adaptive"})
     r = coopt.solve("brachistochrone", **options)
-    code, _, err = cli("solve", "brachistochrone", "--knots", 21, "--transcription", "lgl4", "--time-steps", "free",
-                       "--set", "final.x=1.5", "--tol", 1e-9, "--ipopt", "mu_strategy=adaptive", "--out", tmp_path)
+    code, _, err = cli("solve", "brachistochrone", "--knots", 21, "--transcription", "lgl4", "--formulation", "augmented",
+                       "--set", "bounds.drop=0.2:1.5", "--tol", 1e-9, "--ipopt", "mu_strategy=adaptive", "--out", tmp_path)
     assert code == 0, err
     assert without_timing(r.document) == without_timing(read(tmp_path / "solution.json"))
-    assert r.collocation["transcription"] == "lgl4" and r.state("x")[-1] == pytest.approx(1.5)
+    assert r.collocation["transcription"] == "lgl4" and r.collocation["formulation"] == "augmented"
 
 
 def test_a_warm_start_from_a_result_is_the_command_lines_init(cli, tmp_path):

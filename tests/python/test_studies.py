@@ -62,4 +62,5 @@ def test_a_multistart_finds_the_command_lines_optima(cli, tmp_path):
         assert m.starts["objective"][i] == outcome["objective"]
         assert m.starts["iterations"][i] == outcome["iterations"]
     assert m.best >= 0 and m.best_result.good and len(m.optima) >= 1
-    assert m.optima[0]["objective"] == pytest.approx(m.best_result.document["reference"]["objective"], rel=1e-7)
+    # The closed form at the lightest mass, to the 21-knot mesh's 0.2 %.
+    assert m.optima[0]["objective"] == pytest.approx(m.best_result.document["reference"]["objective"], rel=3e-3)

@@ -59,7 +59,8 @@ auto runInterruptibly(const StopToken& stop, Work work, OnInterrupt on_interrupt
   if (!raised) return done.get();
   try {
     on_interrupt(done.get(), *raised);
-  } catch (const std::exception&) {  // the work's own failure says less than the interrupt
+  } catch (const std::exception& e) {  // the work's own failure says less than the interrupt
+    PySys_WriteStderr("coopt: %s\n", e.what());
   }
   throw *raised;
 }
