@@ -16,7 +16,14 @@ a solve at the solver's next iteration and raises KeyboardInterrupt (its .result
 last iterate), nothing written.
 Solves release the GIL but run one at a time (Ipopt's MUMPS is not thread-safe).
 """
-from . import _coopt
+try:
+    import numpy  # noqa: F401  the results' arrays
+    from . import _coopt
+except ImportError as e:  # say which Python this is and what it needs, not only what is missing
+    import sys
+    raise ImportError(f"coopt needs numpy and its compiled core built for this Python ({sys.executable}, "
+                      f"{sys.version.split()[0]}); the build uses Debian's /usr/bin/python3 with python3-numpy: "
+                      f"{e}") from e
 from ._options import solve_request
 from ._problem import Problem
 from ._result import Result, SolveError, load
