@@ -2,7 +2,9 @@
 # in ${PROJECT_BINARY_DIR}/python/coopt, so that PYTHONPATH=build/python finds it, and
 # installed where Debian's python3 looks under the install prefix.
 set(COOPT_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/coopt)
-pybind11_add_module(coopt_python src/module.cpp src/problems.cpp src/native_result.cpp src/studies.cpp
+# NO_EXTRAS: no link-time optimisation (a thin converter gains nothing from it, and its serial
+# link is the slowest step of the build).
+pybind11_add_module(coopt_python NO_EXTRAS src/module.cpp src/problems.cpp src/native_result.cpp src/studies.cpp
                     src/solver_lock.cpp)
 target_link_libraries(coopt_python PRIVATE coopt::io coopt::study coopt::problems coopt_warnings)
 set_target_properties(coopt_python PROPERTIES OUTPUT_NAME _coopt LIBRARY_OUTPUT_DIRECTORY ${COOPT_PYTHON_PACKAGE_DIR})

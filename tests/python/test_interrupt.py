@@ -1,4 +1,5 @@
-"""The GIL is released while solving, and Ctrl-C interrupts a solve cleanly."""
+"""The GIL is released while solving, solves from several threads take turns, and Ctrl-C
+interrupts a solve cleanly."""
 import os
 import signal
 import threading
@@ -42,3 +43,21 @@ def test_other_threads_run_while_solving():
     running.clear()
     counter.join()
     assert during > 10  # held, the GIL would let it tick once at most
+
+
+def test_solves_from_two_threads_take_turns_and_agree():
+    alone = coopt.solve("brachistochrone").document
+    results = [None, None]
+
+    def solve(i):
+        results[i] = coopt.solve("brachistochrone")
+
+    threads = [threading.Thread(target=solve, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in results:
+        assert r is not None and r.good
+        assert {k: v for k, v in r.document.items() if k != "timing"} == \
+            {k: v for k, v in alone.items() if k != "timing"}

@@ -67,7 +67,17 @@ PYBIND11_MODULE(_coopt, m) {
     for (const ProblemEntry& e : python::registry().entries()) v.emplace_back(e.name, e.summary);
     return v;
   });
-  m.def("load_plugin", &python::loadPlugin, py::arg("path"));
+  // A plugin changes the registry, which a solve on another thread may be reading: it waits
+  // for the solve (the solver lock), then takes the GIL back to exclude Python's readers.
+  m.def(
+      "load_plugin",
+      [](const std::string& path) {
+        py::gil_scoped_release release;
+        const std::lock_guard<std::mutex> lock(python::solverLock());
+        py::gil_scoped_acquire acquire;
+        python::loadPlugin(path);
+      },
+      py::arg("path"));
 
   py::class_<EditableProblem>(m, "EditableProblem")
       .def(py::init<std::string>(), py::arg("name"))
