@@ -46,6 +46,10 @@ def test_a_pareto_front_returns_the_command_lines_table(cli, tmp_path):
 def test_a_bad_study_is_a_value_error():
     with pytest.raises(ValueError, match="unknown measure 'peak:torque'"):
         coopt.pareto("mass_rail", "peak:torque", 4)
+    with pytest.raises(ValueError, match="to = 2 is not below peak:force at the unconstrained optimum"):
+        coopt.pareto("mass_rail", "peak:force", 3, to=2.0)
+    with pytest.raises(ValueError, match="points=1: at least 2"):
+        coopt.pareto("mass_rail", "peak:force", 1)
     with pytest.raises(ValueError, match="mode='sideways'"):
         coopt.sweep("mass_rail", "mass", 0.5, 2.0, 4, mode="sideways")
     with pytest.raises(ValueError, match="nonesuch"):
