@@ -20,6 +20,8 @@ void addSolveOptions(CLI::App& c, SolveArgs& a) {
       ->check(CLI::IsMember({"equal", "free"}));
   c.add_option("--quadrature", a.quadrature, "running-cost quadrature (default: the problem's)")
       ->check(CLI::IsMember({"trapezoid", "collocation"}));
+  c.add_option("--mesh", a.mesh_file,
+               "a mesh file: each knot's place as a fraction of t_f, 0 to 1 increasing (sets the knots)");
   c.add_flag("--bound-midpoints", a.bound_midpoints,
              "hermite-simpson: keep each interval's midpoint state within the state bounds too");
   c.add_option("--set", a.set, "change the problem: KEY=VALUE (repeatable; coopt describe NAME lists the keys)")
@@ -45,6 +47,7 @@ SolveArgs portable(const SolveArgs& args) {
   SolveArgs p = args;
   for (std::string& plugin : p.plugins) plugin = absolute(plugin);
   if (!p.config.empty()) p.config = absolute(p.config);
+  if (!p.mesh_file.empty()) p.mesh_file = absolute(p.mesh_file);
   return p;
 }
 
@@ -61,6 +64,7 @@ std::vector<std::string> solveArguments(const SolveArgs& a) {
   add("--formulation", a.formulation);
   add("--time-steps", a.time_steps);
   add("--quadrature", a.quadrature);
+  add("--mesh", a.mesh_file);
   if (a.bound_midpoints) v.push_back("--bound-midpoints");
   add("--config", a.config);
   for (const std::string& s : a.set) add("--set", s);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -37,6 +38,7 @@ TrajectoryProblem transcribe(const TrajectoryProblem& problem, const Collocation
   validate(problem);
   if (options.knots < 0 || options.knots == 1)
     throw std::invalid_argument("knots must be at least 2 (got " + std::to_string(options.knots) + ")");
+  meshKnots(options, problem.defaults.knots);  // a malformed mesh, or one at odds with knots
   return options.formulation == ParamFormulation::kAugmented ? augmentProblem(problem) : problem;
 }
 
@@ -64,7 +66,7 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const Col
       plant_(problem_.plant),
       defect_(makeIntervalDefect(options.transcription, *plant_, options.bound_midpoints,
                                  midpointConstraints(problem, options))),
-      knots_(options.knots > 0 ? options.knots : problem.defaults.knots),
+      knots_(meshKnots(options, problem.defaults.knots)),
       s_(defect_->numNodes()),
       nodes_((knots_ - 1) * (s_ - 1) + 1),
       nx_(plant_->numStates()),
@@ -77,6 +79,10 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const Col
       initial_rows_(problem_.initial.rows()),
       final_rows_(problem_.final.rows()) {
   options_.knots = knots_;
+  // Interval i lasts step_scale_[i] h with equal steps: N (tau_{i+1} - tau_i), 1 when uniform.
+  step_scale_.assign(numIntervals(), 1.0);
+  for (int i = 0; i < numIntervals() && !options_.mesh.empty(); ++i)
+    step_scale_[i] = numIntervals() * (options_.mesh[i + 1] - options_.mesh[i]);
   num_cons_ = defect_rows_ + initial_rows_ + final_rows_ + (num_steps_ > 1 ? 1 : 0);
   addTerms();  // design_collocation_terms.cpp: their rows follow all others
   node_.resize(nodes_);
@@ -97,8 +103,10 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const Col
   final_hessian_.setZero(nx_, nx_);
 }
 
+double DesignCollocation::stepFactor(int interval) const { return num_steps_ > 1 ? 1.0 : step_scale_[interval]; }
+
 double DesignCollocation::step(const double* z, int interval) const {
-  return z[stepColumn(interval)];
+  return stepFactor(interval) * z[stepColumn(interval)];
 }
 
 void DesignCollocation::variableBounds(Eigen::Ref<Eigen::VectorXd> lower,
@@ -242,7 +250,7 @@ bool DesignCollocation::objectiveGradient(const double* z, double* gradient) {
       intervalCost(z, i, &interval_cost_row_);
       grad.segment(nodeOffset(firstNode(i)), w) += interval_cost_row_.head(w).transpose();
       grad.segment(paramOffset(), np_) += interval_cost_row_.segment(w, np_).transpose();
-      grad(stepColumn(i)) += interval_cost_row_(w + np_);
+      grad(stepColumn(i)) += stepFactor(i) * interval_cost_row_(w + np_);  // h_i = c_i h
     }
   }
   if (problem_.final_cost) {
@@ -280,6 +288,7 @@ bool DesignCollocation::jacobianValues(const double* z, double* values) {
     if (!defect_->evaluate(z + nodeOffset(first), p, step(z, i), &node_[first], interval_defect_,
                            &interval_jacobian_))
       return false;
+    interval_jacobian_.rightCols<1>() *= stepFactor(i);  // d/dh of h_i = c_i h
     for (const auto& [r, c] : interval_jacobian_entries_) *out++ = interval_jacobian_(r, c);
   }
   for (const LinearKnotConstraint* bc : {&problem_.initial, &problem_.final})
@@ -352,6 +361,12 @@ bool DesignCollocation::hessianValues(const double* z, double sigma, const doubl
     const int at = (s_ - 1) * stride();
     hess_block_.back().block(at, at, nx_, nx_) += sigma * final_hessian_;
   }
+  // With a mesh, h_i = c_i h: the step's row and column by c_i (its diagonal by c_i^2).
+  for (int i = 0; i < numIntervals(); ++i) {
+    if (stepFactor(i) == 1.0) continue;
+    hess_block_[i].bottomRows<1>() *= stepFactor(i);
+    hess_block_[i].rightCols<1>() *= stepFactor(i);
+  }
   // The lower triangles, summed where neighbours share an entry; a structural zero has no
   // entry (index -1).
   std::fill(values, values + hess_rows_.size(), 0.0);
@@ -392,19 +407,22 @@ Eigen::VectorXd DesignCollocation::pack(const Trajectory& traj) const {
   if (num_steps_ > 1)
     for (int i = 0; i < num_steps_; ++i) z(stepOffset() + i) = traj.t(firstNode(i + 1)) - traj.t(firstNode(i));
   else
-    z(stepOffset()) = traj.duration() / numIntervals();
+    z(stepOffset()) = traj.duration() / std::accumulate(step_scale_.begin(), step_scale_.end(), 0.0);
   return z;
 }
 
 Eigen::VectorXd DesignCollocation::packResampled(const Trajectory& traj) const {
   if (traj.numKnots() < 2 || traj.x.rows() != traj.numKnots() || traj.u.rows() != traj.numKnots())
     throw std::invalid_argument("problem '" + original_.name + "': a trajectory to resample needs at least 2 rows");
-  // Node times on this mesh, equal steps over the trajectory's duration.
+  // Node times on this mesh (CollocationOptions::mesh, or equal steps) over its duration.
   const double t0 = traj.t(0), T = traj.duration();
   Eigen::VectorXd times(nodes_);
   for (int i = 0; i < numIntervals(); ++i)
     for (int j = 0; j < s_; ++j)
-      times(firstNode(i) + j) = t0 + T * (i + defect_->nodes()(j)) / numIntervals();
+      times(firstNode(i) + j) = options_.mesh.empty()
+                                    ? t0 + T * (i + defect_->nodes()(j)) / numIntervals()
+                                    : t0 + T * (options_.mesh[i] + defect_->nodes()(j) * (options_.mesh[i + 1] -
+                                                                                         options_.mesh[i]));
   return pack(resample(traj, times));
 }
 

@@ -48,7 +48,7 @@ bool DesignCollocation::scaleFactors(double& objective, Eigen::Ref<Eigen::Vector
       constraints(r) = 1.0 / typicalMagnitude(c->lower(output), c->upper(output), 0.0);
       continue;
     }
-    constraints(r) = (isDefectRow(r) ? step_typical : 1.0) / node_typical(r % nx_);
+    constraints(r) = (isDefectRow(r) ? step_typical * stepFactor(r / rows) : 1.0) / node_typical(r % nx_);
   }
   // A boundary row A x = b: the size of A x at the typical magnitudes (a unit row on x_j
   // takes x_j's scale). The duration row: a sum of typical steps.

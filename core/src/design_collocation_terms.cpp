@@ -2,6 +2,7 @@
 // arguments live among the decision variables. The rows themselves, their derivatives and
 // patterns are TermRows' (term_rows.h); this file only knows the layout of z.
 #include <algorithm>
+#include <numeric>
 
 #include "coopt/design_collocation.h"
 #include "term_rows.h"
@@ -20,8 +21,10 @@ std::vector<std::pair<int, double>> DesignCollocation::nodeTime(int n) const {
   const int i = std::min(n / (s_ - 1), numIntervals() - 1);
   const double tau = defect_->nodes()(n - firstNode(i));
   std::vector<std::pair<int, double>> t;
-  if (num_steps_ == 1) {
-    if (i + tau != 0.0) t.emplace_back(stepColumn(0), i + tau);
+  if (num_steps_ == 1) {  // sum_{k<i} c_k + tau c_i; i + tau on a uniform mesh
+    double before = 0.0;
+    for (int k = 0; k < i; ++k) before += step_scale_[k];
+    if (before + tau * step_scale_[i] != 0.0) t.emplace_back(stepColumn(0), before + tau * step_scale_[i]);
     return t;
   }
   for (int k = 0; k < i; ++k) t.emplace_back(stepColumn(k), 1.0);
@@ -30,7 +33,7 @@ std::vector<std::pair<int, double>> DesignCollocation::nodeTime(int n) const {
 }
 
 std::vector<std::pair<int, double>> DesignCollocation::finalTime() const {
-  if (num_steps_ == 1) return {{stepColumn(0), static_cast<double>(numIntervals())}};
+  if (num_steps_ == 1) return {{stepColumn(0), std::accumulate(step_scale_.begin(), step_scale_.end(), 0.0)}};
   std::vector<std::pair<int, double>> t;
   for (int k = 0; k < num_steps_; ++k) t.emplace_back(stepColumn(k), 1.0);
   return t;

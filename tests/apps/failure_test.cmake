@@ -50,6 +50,35 @@ expect_in("${err}" "is a solution of 'mass_rail', not of 'cart_pole'")
 file(WRITE ${WORK}/damaged.json "{\"problem\": \"mass_rail\", \"t\": [0,")
 run(2 ${COOPT} solve mass_rail --init ${WORK}/damaged.json --out ${WORK}/out)
 expect_in("${err}" "is not JSON")
+# --mesh: a file that does not start at 0, end at 1 or increase, a word that is not a
+# number, a file that is not there, a mesh at odds with --knots; each leaves the result kept.
+file(WRITE ${WORK}/mesh_start.txt "0.1 0.5 1\n")
+file(WRITE ${WORK}/mesh_end.txt "0, 0.5, 0.9\n")
+file(WRITE ${WORK}/mesh_order.txt "# knots\n0\n0.6\n0.4\n1\n")
+file(WRITE ${WORK}/mesh_word.txt "0 half 1\n")
+foreach(case "mesh_start.txt;a mesh starts at 0 (its first knot is 0.1)" "mesh_end.txt;a mesh ends at 1 (its last knot is 0.9)"
+        "mesh_order.txt;a mesh increases: knot 2 (0.4) is not above knot 1 (0.6)" "mesh_word.txt;mesh_word.txt:1: 'half' is not a number")
+  list(GET case 0 file)
+  list(GET case 1 message)
+  run(2 ${COOPT} solve mass_rail --mesh ${WORK}/${file} --out ${WORK}/out)
+  expect_in("${err}" "${message}")
+endforeach()
+run(2 ${COOPT} solve mass_rail --mesh ${WORK}/no_such_mesh.txt --out ${WORK}/out)
+expect_in("${err}" "cannot read the mesh file")
+file(WRITE ${WORK}/mesh.txt "0 0.2 0.45 0.5 0.55 0.8 1\n")
+run(2 ${COOPT} solve mass_rail --mesh ${WORK}/mesh.txt --knots 9 --out ${WORK}/out)
+expect_in("${err}" "the mesh has 7 knots but knots = 9")
+expect_good_result_kept()
+# --mesh that is good: the knots where the file puts them, recorded in solution.json.
+run(0 ${COOPT} solve mass_rail --mesh ${WORK}/mesh.txt --out ${WORK}/meshed)
+file(READ ${WORK}/meshed/solution.json meshed)
+string(JSON mesh_knots GET "${meshed}" collocation knots)
+string(JSON mesh_third GET "${meshed}" collocation mesh 2)
+if(NOT mesh_knots EQUAL 7 OR NOT mesh_third EQUAL 0.45)
+  message(FATAL_ERROR "--mesh: solution.json has ${mesh_knots} knots and mesh[2] = ${mesh_third}")
+endif()
+expect_in("${out}" "a given mesh")
+
 # --init that is good: a warm start on another mesh.
 run(0 ${COOPT} solve mass_rail --knots 41 --init ${WORK}/out/solution.json --out ${WORK}/warm)
 # Dynamics not finite where the solve would start (a mass fixed at 0: f = F / m).

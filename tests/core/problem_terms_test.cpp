@@ -144,12 +144,14 @@ TEST(ProblemTerms, DerivativesMatchFiniteDifferencesEverywhere) {
         options.transcription = parseTranscription(name);
         options.formulation = f;
         options.time_steps = steps;
-        for (const bool bound_midpoints : {false, true}) {
+        for (const bool bound_midpoints : {false, true})
+          for (const bool meshed : {false, true}) {
           if (bound_midpoints && options.transcription != Transcription::kHermiteSimpson) continue;
           options.bound_midpoints = bound_midpoints;
+          options.mesh = meshed ? std::vector<double>{0.0, 0.2, 0.45, 1.0} : std::vector<double>{};
           DesignCollocation nlp(p, options);
-          const std::string what =
-              name + "/" + toString(f) + "/" + toString(steps) + (bound_midpoints ? "/bounded midpoints" : "");
+          const std::string what = name + "/" + toString(f) + "/" + toString(steps) +
+                                   (bound_midpoints ? "/bounded midpoints" : "") + (meshed ? "/a mesh" : "");
           const Eigen::VectorXd z = testing::randomPointWithin(nlp, ++seed);
           testing::expectJacobianMatchesFiniteDifferences(nlp, z, what);
           testing::expectGradientMatchesFiniteDifferences(nlp, z, what);

@@ -285,12 +285,16 @@ TEST_P(EveryProblem, TermDerivativesMatchFiniteDifferences) {
           const double rounding = 10 * kEpsilon * std::max(std::abs(op(r)), std::abs(om(r))) / step;
           EXPECT_NEAR(J(r, i), (op(r) - om(r)) / (2 * step), 1e-6 * (1 + std::abs(J(r, i))) + rounding)
               << what << ": d out_" << r << " / d arg_" << i;
-          if (J(r, i) != 0.0) EXPECT_TRUE(pattern.jacobian(r, i)) << what << ": Jacobian (" << r << ", " << i << ")";
+          if (J(r, i) != 0.0) {
+            EXPECT_TRUE(pattern.jacobian(r, i)) << what << ": Jacobian (" << r << ", " << i << ")";
+          }
         }
       }
       for (int i = 0; i < na; ++i)
         for (int j = 0; j < na; ++j)
-          if (H(i, j) != 0.0) EXPECT_TRUE(pattern.hessian(i, j)) << what << ": Hessian (" << i << ", " << j << ")";
+          if (H(i, j) != 0.0) {
+            EXPECT_TRUE(pattern.hessian(i, j)) << what << ": Hessian (" << i << ", " << j << ")";
+          }
       const auto weightedJacobian = [&](const Eigen::VectorXd& z) {
         Eigen::VectorXd o(m);
         Eigen::MatrixXd Jz(m, na);
@@ -363,13 +367,15 @@ TEST_P(EveryProblem, PlantHessianMatchesFiniteDifferences) {
   expectSecondDerivativesMatch(augmentProblem(p), "augmented");
 }
 
-// Every transcription in both formulations, with the transcription's own cost quadrature,
-// at the guess and at a random point: constraint Jacobian, objective gradient and the
+// Every transcription in both formulations, on the uniform mesh and a non-uniform one
+// (CollocationOptions::mesh), with the transcription's own cost quadrature, at the guess
+// and at a random point: constraint Jacobian, objective gradient and the
 // Hessian of the Lagrangian; Hermite-Simpson with its bounded midpoints too.
 TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) {
   for (const std::string& t : transcriptionNames())
     for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented})
-      for (bool bound_midpoints : {false, true}) {
+      for (bool bound_midpoints : {false, true})
+        for (bool meshed : {false, true}) {
       if (bound_midpoints && parseTranscription(t) != Transcription::kHermiteSimpson) continue;
       CollocationOptions options;
       options.knots = 4;
@@ -377,8 +383,10 @@ TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) 
       options.transcription = parseTranscription(t);
       options.quadrature = CostQuadrature::kCollocation;
       options.bound_midpoints = bound_midpoints;
+      if (meshed) options.mesh = {0.0, 0.15, 0.7, 1.0};  // steps of 0.45, 1.65 and 0.9 times the mean
       DesignCollocation nlp(problem(), options);
-      const std::string what = t + (bound_midpoints ? " (bounded midpoints), " : ", ") + toString(f);
+      const std::string what =
+          t + (bound_midpoints ? " (bounded midpoints), " : ", ") + toString(f) + (meshed ? ", a mesh" : "");
       testing::expectJacobianMatchesFiniteDifferences(nlp, nlp.initialPoint(), what + " at the guess");
       const Eigen::VectorXd z = testing::randomPointWithin(nlp, 5);
       testing::expectJacobianMatchesFiniteDifferences(nlp, z, what + " random");
@@ -406,6 +414,32 @@ TEST_P(EveryProblem, DerivativeCheckPassesAtTheGuess) {
     EXPECT_TRUE(c.passed()) << toString(t) << ", " << toString(f) << ": gradient " << c.gradient_error << ", Jacobian "
                             << c.jacobian_error << ", Hessian " << c.hessian_error;
   }
+}
+
+// On a graded mesh of as many knots, denser at both ends (tau = s - 0.3 sin(2 pi s) / (2 pi):
+// steps from 0.7 to 1.3 times the mean; at 0.5 to 1.5 the acrobot's guess is infeasible),
+// each problem solves, its re-simulation agrees with the collocation, and its optimum is
+// the uniform mesh's to 3e-3: the steps follow the mesh in the dynamics, the cost and the
+// verification alike.
+TEST_P(EveryProblem, SolvesOnAGradedMesh) {
+  const TrajectoryProblem p = problem();
+  CollocationOptions options = p.defaults;
+  const int n = options.knots - 1;
+  for (int k = 0; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    options.mesh.push_back(k == n ? 1.0 : s - 0.3 * std::sin(2.0 * M_PI * s) / (2.0 * M_PI));
+  }
+  const study::SolveReport o = solveWith(p, options, IpoptOptions{});
+  ASSERT_TRUE(o.solver.converged()) << o.solver.message;
+  EXPECT_TRUE(o.resimulationPassed()) << o.problem.headline_state << " deviates by " << o.headline_error;
+  const study::SolveReport uniform = solveWith(p, p.defaults, IpoptOptions{});
+  ASSERT_TRUE(uniform.solver.converged());
+  // The two meshes' discretisation errors differ; the largest, 1.7e-3 of the mass rail's
+  // bang-bang time on the uniform mesh, bounds the difference.
+  EXPECT_NEAR(o.solver.objective, uniform.solver.objective, 3e-3 * std::max(1.0, std::abs(uniform.solver.objective)));
+  const double tf = o.trajectory.duration();
+  const int per_interval = (o.trajectory.numKnots() - 1) / n;
+  for (int k = 0; k <= n; ++k) EXPECT_NEAR(o.trajectory.t(k * per_interval), options.mesh[k] * tf, 1e-12 * tf);
 }
 
 // From its default guess with its default options, each problem solves, meets its

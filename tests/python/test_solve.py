@@ -93,3 +93,16 @@ def test_plot_makes_the_command_lines_figures(tmp_path):
     r.plot(tmp_path)
     assert (tmp_path / "report.html").exists()
     assert any(name.endswith(".png") for name in os.listdir(tmp_path))
+
+
+def test_a_mesh_is_the_command_lines_mesh_file(cli, tmp_path):
+    mesh = [0.0, 0.2, 0.45, 0.5, 0.55, 0.8, 1.0]
+    r = coopt.solve("mass_rail", mesh=mesh)
+    (tmp_path / "mesh.txt").write_text("\n".join(repr(v) for v in mesh) + "\n")
+    code, _, err = cli("solve", "mass_rail", "--mesh", tmp_path / "mesh.txt", "--out", tmp_path / "cli")
+    assert code == 0, err
+    assert without_timing(r.document) == without_timing(read(tmp_path / "cli" / "solution.json"))
+    assert r.collocation["mesh"] == mesh and r.collocation["knots"] == 7
+    assert coopt.solve("mass_rail", mesh=tmp_path / "mesh.txt").objective == r.objective
+    with pytest.raises(ValueError, match="a mesh ends at 1"):
+        coopt.solve("mass_rail", mesh=[0.0, 0.5])

@@ -41,7 +41,7 @@ def _choice(name, value, allowed):
 
 
 def solve_request(problem, *, knots=None, transcription=None, formulation=None, time_steps=None,
-                  quadrature=None, bound_midpoints=False, settings=None, config=None, init=None,
+                  quadrature=None, mesh=None, bound_midpoints=False, settings=None, config=None, init=None,
                   tol=None, max_iter=None, hessian=None, scaling=None, print_level=None, ipopt=None,
                   check_derivatives=False):
     """The request of one solve (see coopt.solve for the arguments)."""
@@ -70,6 +70,14 @@ def solve_request(problem, *, knots=None, transcription=None, formulation=None, 
     request.formulation = formulation or ""
     request.time_steps = time_steps or ""
     request.quadrature = quadrature or ""
+    if isinstance(mesh, (str, os.PathLike)):
+        request.mesh_file = os.fspath(mesh)
+    elif mesh is not None:
+        try:
+            request.mesh = [float(v) for v in mesh]
+        except (TypeError, ValueError):
+            raise ValueError(f"mesh: expected the knots' fractions of t_f (numbers from 0 to 1) or a mesh file, "
+                             f"not {mesh!r}") from None
     request.bound_midpoints = bool(bound_midpoints)
     request.check_derivatives = bool(check_derivatives)
     if config is not None:

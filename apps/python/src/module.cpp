@@ -133,6 +133,8 @@ PYBIND11_MODULE(_coopt, m) {
       .def_readwrite("init_document", &io::SolveRequest::init_document)
       .def_readwrite("config", &io::SolveRequest::config)
       .def_readwrite("set", &io::SolveRequest::set)
+      .def_readwrite("mesh_file", &io::SolveRequest::mesh_file)
+      .def_readwrite("mesh", &io::SolveRequest::mesh)
       .def_readwrite("bound_midpoints", &io::SolveRequest::bound_midpoints)
       .def_readwrite("check_derivatives", &io::SolveRequest::check_derivatives);
 

@@ -53,7 +53,21 @@ struct CollocationOptions {
   /// at both knots. The other transcriptions need no such rows: lglN's interior nodes are
   /// variables with the bounds, and the trapezoid's line stays between its knots.
   bool bound_midpoints = false;
+  /// The knots' places as fractions of the duration, 0 = tau_0 < tau_1 < ... < tau_N = 1,
+  /// one per knot; empty: equally spaced. With equal steps interval i lasts (tau_{i+1} -
+  /// tau_i) t_f (the uniform mesh is the special case); with free steps the mesh only places
+  /// the first guess's knots. Given, it sets the knots (`knots` must be 0 or agree).
+  std::vector<double> mesh = {};
 };
+
+/// Throws std::invalid_argument naming the first fault of a mesh (CollocationOptions::mesh):
+/// fewer than 2 knots, a first knot other than 0 or a last other than 1, a value that is not
+/// finite, or one not above the one before.
+void validateMesh(const std::vector<double>& mesh);
+
+/// The knots a transcription uses: the mesh's count if it has one (checked against
+/// options.knots), else options.knots, else the problem's default `default_knots`.
+int meshKnots(const CollocationOptions& options, int default_knots);
 
 /// Parse "shared"/"augmented", "equal"/"free", "trapezoid"/"collocation", and a name of
 /// transcriptionNames(); throw std::invalid_argument naming the choices otherwise.

@@ -7,7 +7,10 @@
 //   coopt::Trajectory best = nlp.trajectory(r.z);
 //
 // Decision variables z = [x_0 u_0 | x_1 u_1 | ... | x_M u_M | p | h]: one [x u] per node in
-// time order, h one step (equal steps, t_f = N h) or N steps (free). With s nodes per
+// time order, h one step (equal steps, t_f = N h) or N steps (free). On a given mesh
+// (CollocationOptions::mesh, knots at fractions tau_k of t_f) equal steps become h_i = c_i h
+// with c_i = N (tau_{i+1} - tau_i), still one variable h: each interval's derivatives in h
+// carry the factor c_i (c_i^2 on the Hessian's diagonal). With s nodes per
 // interval (coopt/interval_defect.h; s = 2 for trapezoid and hermite-simpson) there are
 // M + 1 = N (s - 1) + 1 nodes, and knot k is node k (s - 1). In the augmented formulation
 // the plant is AugmentedPlant, x carries alpha and the p block is empty. Constraints: each
@@ -164,6 +167,8 @@ class DesignCollocation final : public Nlp {
   int paramOffset() const { return nodes_ * stride(); }
   int stepOffset() const { return paramOffset() + np_; }
   double step(const double* z, int interval) const;
+  // dh_i/d(its step variable): the mesh's c_i with equal steps, 1 with free ones.
+  double stepFactor(int interval) const;
   int stepColumn(int interval) const { return stepOffset() + (num_steps_ > 1 ? interval : 0); }
   const double* params(const double* z) const { return z + paramOffset(); }
   bool updateNodes(const double* z, bool with_jacobian);
@@ -213,6 +218,7 @@ class DesignCollocation final : public Nlp {
   std::vector<double> node_cost_weight_;        // weight of each node's l Hessian
   Eigen::MatrixXd node_hessian_, cost_hessian_, final_hessian_;
   Eigen::VectorXd warm_start_;  // empty: start from the problem's guess
+  std::vector<double> step_scale_;  // c_i = N (tau_{i+1} - tau_i): h_i = c_i h with equal steps
   std::vector<double> cached_z_;
   bool cached_values_ = false, cached_jacobians_ = false, nodes_finite_ = false;
   long node_jacobian_evals_ = 0;

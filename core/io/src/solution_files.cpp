@@ -139,6 +139,7 @@ json toJson(const SolveReport& s) {
                       {"time_steps", toString(s.options.time_steps)},
                       {"quadrature", toString(s.options.quadrature)},
                       {"bound_midpoints", s.options.bound_midpoints}};
+  if (!s.options.mesh.empty()) j["collocation"]["mesh"] = s.options.mesh;  // the knots' fractions of t_f
   j["solver"] = {{"iterations", s.solver.iterations},
                  {"objective_evaluations", s.solver.objective_evaluations},
                  {"gradient_evaluations", s.solver.gradient_evaluations},

@@ -1,11 +1,45 @@
 #include "coopt/io/solve_request.h"
 
+#include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "coopt/io/settings.h"
 #include "coopt/io/solution_reader.h"
 
 namespace coopt::io {
+
+std::vector<double> readMeshFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read the mesh file " + path);
+  std::vector<double> mesh;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    line = line.substr(0, line.find('#'));
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream words(line);
+    std::string word;
+    while (words >> word) {
+      size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(word, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != word.size())
+        throw std::invalid_argument(path + ":" + std::to_string(number) + ": '" + word + "' is not a number");
+      mesh.push_back(v);
+    }
+  }
+  try {
+    validateMesh(mesh);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return mesh;
+}
 
 study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveRequest& a) {
   const ProblemEntry* entry = registry.find(a.problem);
@@ -24,6 +58,14 @@ study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveReque
   if (!a.formulation.empty()) c.formulation = parseFormulation(a.formulation);
   if (!a.time_steps.empty()) c.time_steps = parseTimeSteps(a.time_steps);
   if (!a.quadrature.empty()) c.quadrature = parseQuadrature(a.quadrature);
+  if (!a.mesh_file.empty() && !a.mesh.empty()) throw std::invalid_argument("a mesh file and a mesh at once: give one");
+  if (!a.mesh_file.empty()) c.mesh = readMeshFile(a.mesh_file);
+  if (!a.mesh.empty()) c.mesh = a.mesh;
+  if (!c.mesh.empty()) {
+    validateMesh(c.mesh);
+    if (a.knots == 0) c.knots = static_cast<int>(c.mesh.size());
+    meshKnots(c, c.knots);  // --knots and the mesh must agree
+  }
   if (a.bound_midpoints) c.bound_midpoints = true;
   s.options.collocation = c;
   for (const std::string& r : a.raw) s.options.ipopt.raw.push_back(parseRawOption(r));

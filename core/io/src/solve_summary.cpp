@@ -164,7 +164,8 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
   const study::ProblemIdentity& p = r.problem;
   const SolverStats& solver = r.solver;
   out << "problem       " << p.name << " (" << r.options.knots << " knots, " << toString(r.options.transcription)
-      << ", " << toString(r.options.formulation) << " parameters, " << toString(r.options.time_steps) << " steps)\n";
+      << ", " << toString(r.options.formulation) << " parameters, " << toString(r.options.time_steps) << " steps"
+      << (r.options.mesh.empty() ? "" : ", a given mesh") << ")\n";
   out << "status        " << statusName(solver.status) << ": " << solver.message << "\n";
   out << "iterations    " << solver.iterations << " in " << format("%.3f", solver.wall_time) << " s (f "
       << solver.objective_evaluations << ", g " << solver.constraint_evaluations << ", grad "

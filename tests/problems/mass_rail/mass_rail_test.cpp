@@ -100,5 +100,20 @@ TEST(MassRail, LowerMassBoundIsWorthHalfTheTimePerMass) {
   EXPECT_NEAR(s.derivative, kExact / (2 * mass_rail::kMassLo), 1e-3 * kExact / mass_rail::kMassLo);
 }
 
+// A mesh with two short intervals, 1 % of t_f each, around the switch at t*/2 (and 0.1 t_f
+// elsewhere): the ramp shrinks to w = 0.02 T, and T / t* = 1 / sqrt(1 - w^2 / (3 T^2)) =
+// 1 + 6.7e-5, where the uniform mesh of as many knots is 1 + 4.7e-3 above t*.
+TEST(MassRail, AMeshRefinedAtTheSwitchShrinksItsRampAsTheClosedFormSays) {
+  CollocationOptions options = mass_rail::makeProblem().defaults;
+  options.knots = 0;
+  options.mesh = {0.0, 0.1, 0.2, 0.3, 0.4, 0.49, 0.5, 0.51, 0.6, 0.7, 0.8, 0.9, 1.0};
+  const study::SolveReport o = solveWith(mass_rail::makeProblem(), options, IpoptOptions{});
+  ASSERT_EQ(o.solver.status, SolverStatus::kSolveSucceeded) << o.solver.message;
+  EXPECT_TRUE(o.verified);
+  const double w = 0.02;
+  EXPECT_NEAR(o.trajectory.duration(), kExact / std::sqrt(1.0 - w * w / 3.0), 1e-6 * kExact);
+  EXPECT_GT(solveRail(13).trajectory.duration() / kExact - 1.0, 4e-3);
+}
+
 }  // namespace
 }  // namespace coopt

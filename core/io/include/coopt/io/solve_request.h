@@ -8,7 +8,8 @@
 //   request.set = {"bounds.alpha_m=0.01:0.05"};
 //   coopt::study::SolveSetup setup = coopt::io::prepareSolve(coopt::builtinProblems(), request);
 //
-// Order: the config file's settings, then each of `set`, then the collocation fields, then
+// Order: the config file's settings, then each of `set`, then the collocation fields (a mesh
+// sets the knots unless they are given, and then they must agree), then
 // the Ipopt fields and the raw options, then the warm start (read for the edited problem).
 #pragma once
 
@@ -32,10 +33,17 @@ struct SolveRequest {
   std::string init_document;     ///< or its text (io::solutionDocument); not both
   std::string config;            ///< a JSON file of settings
   std::vector<std::string> set;  ///< KEY=VALUE settings, after the config file's
+  std::string mesh_file;          ///< a mesh (readMeshFile): the knots' fractions of t_f
+  std::vector<double> mesh;       ///< or the mesh itself; not both
   bool bound_midpoints = false;    ///< CollocationOptions::bound_midpoints
   bool check_derivatives = false;  ///< finite-difference check where the solve starts and ends
   StopToken stop;                  ///< the caller's; never text
 };
+
+/// A mesh file: the knots' places as fractions of the duration, from 0 to 1, increasing,
+/// separated by white space, commas or new lines; '#' starts a comment. Throws
+/// std::invalid_argument naming the file, the line and what is wrong (validateMesh).
+std::vector<double> readMeshFile(const std::string& path);
 
 /// The problem with its settings applied, and the options to solve it. Throws
 /// std::invalid_argument naming what is wrong (unknown problem, a bad setting or option, a
