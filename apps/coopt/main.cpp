@@ -143,6 +143,13 @@ int finishSolve(const coopt::study::SolveReport& report, const coopt::SolveArgs&
     reportFailure(report, a.out);
     return kSolverFailed;
   }
+  if (report.solver.converged() && a.refine > 0.0 && !coopt::study::meetsTolerance(report, a.refine)) {
+    std::cerr << "coopt: the refinement stopped at its limit (" << report.refinement.size() << " solves, "
+              << report.options.knots - 1 << " intervals) with the largest estimate " << report.residual.max
+              << " above " << a.refine << "; " << a.out << "/solution.json left unchanged\n";
+    reportFailure(report, a.out);
+    return kSolverFailed;
+  }
   if (!report.solver.converged()) {
     std::cerr << "coopt: the solver failed (" << coopt::statusName(report.solver.status) << "); " << a.out
               << "/solution.json left unchanged\n";
@@ -177,7 +184,7 @@ int solve(const coopt::ProblemRegistry& registry, const coopt::SolveArgs& a, con
     if (run.random_guess)
       setup.options.warm_start =
           coopt::randomGuess(setup.problem, coopt::study::collocationOf(setup.problem, setup.options).knots, run.seed);
-    report = coopt::study::solve(setup);
+    report = coopt::io::solvePrepared(setup, a);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;

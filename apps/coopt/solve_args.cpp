@@ -1,5 +1,6 @@
 #include "solve_args.h"
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -22,6 +23,19 @@ void addSolveOptions(CLI::App& c, SolveArgs& a) {
       ->check(CLI::IsMember({"trapezoid", "collocation"}));
   c.add_option("--mesh", a.mesh_file,
                "a mesh file: each knot's place as a fraction of t_f, 0 to 1 increasing (sets the knots)");
+  c.add_option("--refine", a.refine,
+               "refine the mesh until every interval's error estimate is at most TOL (solution.json: refinement)")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            double v = 0.0;
+            return CLI::detail::lexical_cast(text, v) && v > 0.0 && std::isfinite(v)
+                       ? std::string()
+                       : "the tolerance TOL must be a positive number, not " + text;
+          },
+          "TOL > 0"));
+  c.add_option("--refine-max-iter", a.refine_max_passes, "solves of a refinement at most")->capture_default_str();
+  c.add_option("--refine-max-intervals", a.refine_max_intervals, "intervals of a refinement at most")
+      ->capture_default_str();
   c.add_flag("--bound-midpoints", a.bound_midpoints,
              "hermite-simpson: keep each interval's midpoint state within the state bounds too");
   c.add_option("--set", a.set, "change the problem: KEY=VALUE (repeatable; coopt describe NAME lists the keys)")
@@ -65,6 +79,11 @@ std::vector<std::string> solveArguments(const SolveArgs& a) {
   add("--time-steps", a.time_steps);
   add("--quadrature", a.quadrature);
   add("--mesh", a.mesh_file);
+  if (a.refine > 0.0) {
+    add("--refine", io::exactText(a.refine));
+    add("--refine-max-iter", std::to_string(a.refine_max_passes));
+    add("--refine-max-intervals", std::to_string(a.refine_max_intervals));
+  }
   if (a.bound_midpoints) v.push_back("--bound-midpoints");
   add("--config", a.config);
   for (const std::string& s : a.set) add("--set", s);

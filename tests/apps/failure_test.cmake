@@ -77,7 +77,26 @@ string(JSON mesh_third GET "${meshed}" collocation mesh 2)
 if(NOT mesh_knots EQUAL 7 OR NOT mesh_third EQUAL 0.45)
   message(FATAL_ERROR "--mesh: solution.json has ${mesh_knots} knots and mesh[2] = ${mesh_third}")
 endif()
-expect_in("${out}" "a given mesh")
+expect_in("${out}" "non-uniform mesh")
+
+# --refine: a tolerance that is not positive (2); a limit reached before it is met (1, the
+# last mesh's estimate said, failed.json written, solution.json kept); one that is met.
+run(2 ${COOPT} solve brachistochrone --refine 0 --out ${WORK}/out)
+expect_in("${err}" "--refine: the tolerance TOL must be a positive number, not 0")
+run(1 ${COOPT} solve brachistochrone --refine 1e-15 --refine-max-iter 2 --out ${WORK}/out)
+expect_in("${err}" "the refinement stopped at its limit (2 solves")
+if(NOT EXISTS ${WORK}/out/failed.json)
+  message(FATAL_ERROR "--refine at its limit wrote no failed.json")
+endif()
+expect_good_result_kept()
+run(0 ${COOPT} solve brachistochrone --knots 6 --refine 1e-9 --out ${WORK}/refined)
+expect_in("${out}" "refinement    4 solves, intervals 5 20 80 160")
+file(READ ${WORK}/refined/solution.json refined)
+string(JSON passes LENGTH "${refined}" refinement)
+string(JSON last_worst GET "${refined}" refinement 3 worst_estimate)
+if(NOT passes EQUAL 4 OR last_worst GREATER 1e-9)
+  message(FATAL_ERROR "--refine: solution.json has ${passes} passes, the last with ${last_worst}")
+endif()
 
 # --init that is good: a warm start on another mesh.
 run(0 ${COOPT} solve mass_rail --knots 41 --init ${WORK}/out/solution.json --out ${WORK}/warm)

@@ -23,6 +23,7 @@ def without_timing(document):
     """A solution.json's dict without what differs between two runs of the same solve."""
     d = json.loads(document) if isinstance(document, str) else dict(document)
     d.pop("timing", None)
+    d["refinement"] = [{k: v for k, v in p.items() if k != "wall_time"} for p in d.get("refinement", [])]
     return d
 
 

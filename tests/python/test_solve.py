@@ -106,3 +106,16 @@ def test_a_mesh_is_the_command_lines_mesh_file(cli, tmp_path):
     assert coopt.solve("mass_rail", mesh=tmp_path / "mesh.txt").objective == r.objective
     with pytest.raises(ValueError, match="a mesh ends at 1"):
         coopt.solve("mass_rail", mesh=[0.0, 0.5])
+
+
+def test_refine_is_the_command_lines_refine(cli, tmp_path):
+    r = coopt.solve("brachistochrone", knots=6, refine=1e-9)
+    code, _, err = cli("solve", "brachistochrone", "--knots", 6, "--refine", 1e-9, "--out", tmp_path)
+    assert code == 0, err
+    assert without_timing(r.document) == without_timing(read(tmp_path / "solution.json"))
+    assert [p["intervals"] for p in r.refinement] == [5, 20, 80, 160]
+    assert r.refinement[-1]["worst_estimate"] <= 1e-9 and max(r.residual_error) <= 1e-9
+    with pytest.raises(coopt.SolveError, match="the refinement stopped at its limit"):
+        coopt.solve("brachistochrone", refine=1e-15, refine_max_iter=2)
+    with pytest.raises(ValueError, match="refine=0"):
+        coopt.solve("brachistochrone", refine=0)

@@ -67,7 +67,9 @@ def solve(problem, *, check=True, **options):
     Options (each as the command line's flag of the same name): knots, transcription
     ('trapezoid', 'hermite-simpson', 'lgl3', 'lgl4', 'lgl5'), formulation ('shared',
     'augmented'), time_steps ('equal', 'free'), quadrature, mesh (the knots' places as
-    fractions of t_f, 0 to 1, or a mesh file, as --mesh), bound_midpoints, settings
+    fractions of t_f, 0 to 1, or a mesh file, as --mesh), refine (a tolerance on every
+    interval's error estimate, as --refine; refine_max_iter, refine_max_intervals its
+    limits), bound_midpoints, settings
     ({KEY: VALUE} as --set), config (a JSON settings file), init (a Result, or a
     solution.json or its folder, to start from), tol, max_iter, hessian, scaling,
     print_level, ipopt ({NAME: VALUE}, any Ipopt option), check_derivatives.

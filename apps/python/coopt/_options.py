@@ -41,7 +41,8 @@ def _choice(name, value, allowed):
 
 
 def solve_request(problem, *, knots=None, transcription=None, formulation=None, time_steps=None,
-                  quadrature=None, mesh=None, bound_midpoints=False, settings=None, config=None, init=None,
+                  quadrature=None, mesh=None, refine=None, refine_max_iter=None, refine_max_intervals=None,
+                  bound_midpoints=False, settings=None, config=None, init=None,
                   tol=None, max_iter=None, hessian=None, scaling=None, print_level=None, ipopt=None,
                   check_derivatives=False):
     """The request of one solve (see coopt.solve for the arguments)."""
@@ -78,6 +79,18 @@ def solve_request(problem, *, knots=None, transcription=None, formulation=None, 
         except (TypeError, ValueError):
             raise ValueError(f"mesh: expected the knots' fractions of t_f (numbers from 0 to 1) or a mesh file, "
                              f"not {mesh!r}") from None
+    if refine is not None:
+        if isinstance(refine, bool) or not isinstance(refine, numbers.Real) or not (0 < refine < math.inf):
+            raise ValueError(f"refine={refine!r}: the tolerance must be a positive number")
+        request.refine = float(refine)
+    for name, value in (("refine_max_iter", refine_max_iter), ("refine_max_intervals", refine_max_intervals)):
+        if value is not None:
+            if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < 1:
+                raise ValueError(f"{name}={value!r}: expected a whole number, 1 or more")
+    if refine_max_iter is not None:
+        request.refine_max_passes = int(refine_max_iter)
+    if refine_max_intervals is not None:
+        request.refine_max_intervals = int(refine_max_intervals)
     request.bound_midpoints = bool(bound_midpoints)
     request.check_derivatives = bool(check_derivatives)
     if config is not None:

@@ -66,6 +66,7 @@ class Result:
         self.stats = dict(d.get("solver", {}), **d.get("timing", {}))
         self.collocation = d.get("collocation", {})
         self.failure = d.get("failure")
+        self.refinement = d.get("refinement", [])
 
     @property
     def iterations(self):

@@ -37,9 +37,9 @@ std::shared_ptr<NativeResult> solveRequest(const io::SolveRequest& request) {
   const io::SolveRequest r = withStop(request, stop);
   return python::runInterruptibly(stop, [&r] {
     const study::SolveSetup setup = io::prepareSolve(python::registry(), r);
-    auto report = std::make_shared<const study::SolveReport>(study::solve(setup));
+    auto report = std::make_shared<const study::SolveReport>(io::solvePrepared(setup, r));
     if (report->solver.status == SolverStatus::kInvalidOption) throw std::invalid_argument(report->solver.message);
-    return std::make_shared<NativeResult>(std::move(report));
+    return std::make_shared<NativeResult>(std::move(report), r.refine);
   },
   // KeyboardInterrupt.result: the interrupted solve, with its last iterate.
   [](const std::shared_ptr<NativeResult>& result, py::error_already_set& e) {
@@ -135,6 +135,9 @@ PYBIND11_MODULE(_coopt, m) {
       .def_readwrite("set", &io::SolveRequest::set)
       .def_readwrite("mesh_file", &io::SolveRequest::mesh_file)
       .def_readwrite("mesh", &io::SolveRequest::mesh)
+      .def_readwrite("refine", &io::SolveRequest::refine)
+      .def_readwrite("refine_max_passes", &io::SolveRequest::refine_max_passes)
+      .def_readwrite("refine_max_intervals", &io::SolveRequest::refine_max_intervals)
       .def_readwrite("bound_midpoints", &io::SolveRequest::bound_midpoints)
       .def_readwrite("check_derivatives", &io::SolveRequest::check_derivatives);
 

@@ -5,13 +5,21 @@
 #include "coopt/io/outcome_file.h"
 #include "coopt/io/solution_files.h"
 #include "coopt/io/solve_summary.h"
+#include "coopt/study/mesh_refinement.h"
 
 namespace coopt::python {
 
-NativeResult::NativeResult(std::shared_ptr<const study::SolveReport> report)
-    : report_(std::move(report)), document_(report_->hasIterate() ? io::solutionDocument(*report_) : "") {}
+NativeResult::NativeResult(std::shared_ptr<const study::SolveReport> report, double refinement_tolerance)
+    : report_(std::move(report)),
+      document_(report_->hasIterate() ? io::solutionDocument(*report_) : ""),
+      refinement_tolerance_(refinement_tolerance) {}
 
-int NativeResult::exitCode() const { return io::solveExitCode(*report_); }
+bool NativeResult::refinementUnmet() const {
+  return refinement_tolerance_ > 0.0 && report_->solver.converged() &&
+         !study::meetsTolerance(*report_, refinement_tolerance_);
+}
+
+int NativeResult::exitCode() const { return refinementUnmet() ? 1 : io::solveExitCode(*report_); }
 
 std::string NativeResult::summary() const {
   std::ostringstream out;
@@ -32,7 +40,10 @@ std::string NativeResult::failure() const {
       out << io::whyNotVerified(r);
       break;
     default:
-      if (!r.solver.converged())
+      if (refinementUnmet())
+        out << "the refinement stopped at its limit (" << r.refinement.size() << " solves, " << r.options.knots - 1
+            << " intervals) with the largest estimate " << r.residual.max << " above " << refinement_tolerance_;
+      else if (!r.solver.converged())
         out << "the solver failed (" << statusName(r.solver.status) << "): " << r.solver.message;
       else
         out << "the NLP's derivatives disagree with finite differences";

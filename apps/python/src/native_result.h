@@ -12,7 +12,9 @@ namespace coopt::python {
 
 class NativeResult {
  public:
-  explicit NativeResult(std::shared_ptr<const study::SolveReport> report);
+  /// `refinement_tolerance` > 0: the report ends a mesh refinement to that tolerance, and
+  /// is a failure unless every interval meets it (as `coopt solve --refine`).
+  explicit NativeResult(std::shared_ptr<const study::SolveReport> report, double refinement_tolerance = 0.0);
 
   const study::SolveReport& report() const { return *report_; }
   /// io::solutionDocument of the report: solution.json's text (failed.json's for a failure).
@@ -29,8 +31,10 @@ class NativeResult {
   void save(const std::string& directory) const;
 
  private:
+  bool refinementUnmet() const;
   std::shared_ptr<const study::SolveReport> report_;
   std::string document_;
+  double refinement_tolerance_;
 };
 
 }  // namespace coopt::python

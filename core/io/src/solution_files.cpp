@@ -140,6 +140,14 @@ json toJson(const SolveReport& s) {
                       {"quadrature", toString(s.options.quadrature)},
                       {"bound_midpoints", s.options.bound_midpoints}};
   if (!s.options.mesh.empty()) j["collocation"]["mesh"] = s.options.mesh;  // the knots' fractions of t_f
+  if (!s.refinement.empty()) {
+    json passes = json::array();
+    for (const study::RefinementPass& p : s.refinement)
+      passes.push_back({{"intervals", p.intervals}, {"worst_estimate", p.worst}, {"summed_estimate", p.sum},
+                        {"resimulation_error", p.headline_error}, {"iterations", p.iterations},
+                        {"wall_time", p.wall_time}, {"status", statusName(p.status)}});
+    j["refinement"] = passes;
+  }
   j["solver"] = {{"iterations", s.solver.iterations},
                  {"objective_evaluations", s.solver.objective_evaluations},
                  {"gradient_evaluations", s.solver.gradient_evaluations},

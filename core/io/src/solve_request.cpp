@@ -1,6 +1,7 @@
 #include "coopt/io/solve_request.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -72,9 +73,25 @@ study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveReque
   if (!a.init.empty()) s.options.warm_start = readSolutionTrajectory(a.init, s.problem);
   if (!a.init_document.empty())
     s.options.warm_start = parseSolutionTrajectory(a.init_document, "the warm start", s.problem);
+  if (a.refine < 0.0 || !std::isfinite(a.refine))
+    throw std::invalid_argument("--refine " + std::to_string(a.refine) + ": the tolerance must be a positive number");
+  if (a.refine_max_passes < 1 || a.refine_max_intervals < 1)
+    throw std::invalid_argument("--refine-max-iter and --refine-max-intervals must be at least 1");
   s.options.check_derivatives = a.check_derivatives;
   s.options.stop = a.stop;
   return s;
+}
+
+study::RefinementOptions refinementOf(const SolveRequest& r) {
+  study::RefinementOptions o;
+  o.tolerance = r.refine;
+  o.max_passes = r.refine_max_passes;
+  o.max_intervals = r.refine_max_intervals;
+  return o;
+}
+
+study::SolveReport solvePrepared(const study::SolveSetup& setup, const SolveRequest& request) {
+  return request.refine > 0.0 ? study::refineMesh(setup, refinementOf(request)) : study::solve(setup);
 }
 
 }  // namespace coopt::io

@@ -165,7 +165,14 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
   const SolverStats& solver = r.solver;
   out << "problem       " << p.name << " (" << r.options.knots << " knots, " << toString(r.options.transcription)
       << ", " << toString(r.options.formulation) << " parameters, " << toString(r.options.time_steps) << " steps"
-      << (r.options.mesh.empty() ? "" : ", a given mesh") << ")\n";
+      << (r.options.mesh.empty() ? "" : ", non-uniform mesh") << ")\n";
+  if (!r.refinement.empty()) {
+    out << "refinement    " << r.refinement.size() << " solves, intervals";
+    for (const study::RefinementPass& p : r.refinement) out << " " << p.intervals;
+    out << ", largest estimate";
+    for (const study::RefinementPass& p : r.refinement) out << " " << format("%.2g", p.worst);
+    out << "\n";
+  }
   out << "status        " << statusName(solver.status) << ": " << solver.message << "\n";
   out << "iterations    " << solver.iterations << " in " << format("%.3f", solver.wall_time) << " s (f "
       << solver.objective_evaluations << ", g " << solver.constraint_evaluations << ", grad "

@@ -19,6 +19,7 @@
 #include "coopt/ipopt_options.h"
 #include "coopt/problem_registry.h"
 #include "coopt/stop_token.h"
+#include "coopt/study/mesh_refinement.h"
 #include "coopt/study/solve.h"
 
 namespace coopt::io {
@@ -35,6 +36,9 @@ struct SolveRequest {
   std::vector<std::string> set;  ///< KEY=VALUE settings, after the config file's
   std::string mesh_file;          ///< a mesh (readMeshFile): the knots' fractions of t_f
   std::vector<double> mesh;       ///< or the mesh itself; not both
+  double refine = 0.0;             ///< > 0: refine the mesh to this tolerance (coopt/study/mesh_refinement.h)
+  int refine_max_passes = 8;       ///< its limits (study::RefinementOptions)
+  int refine_max_intervals = 1000;
   bool bound_midpoints = false;    ///< CollocationOptions::bound_midpoints
   bool check_derivatives = false;  ///< finite-difference check where the solve starts and ends
   StopToken stop;                  ///< the caller's; never text
@@ -49,5 +53,11 @@ std::vector<double> readMeshFile(const std::string& path);
 /// std::invalid_argument naming what is wrong (unknown problem, a bad setting or option, a
 /// warm start that does not fit).
 study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveRequest& request);
+
+/// The request's refinement options (tolerance 0: none).
+study::RefinementOptions refinementOf(const SolveRequest& request);
+
+/// What the request asks for once prepared: one solve, or a mesh refinement (refine > 0).
+study::SolveReport solvePrepared(const study::SolveSetup& setup, const SolveRequest& request);
 
 }  // namespace coopt::io

@@ -65,6 +65,16 @@ struct DrawingFrame {
   std::vector<Body> bodies;
 };
 
+/// One solve of a mesh refinement (coopt/study/mesh_refinement.h).
+struct RefinementPass {
+  int intervals = 0;
+  double worst = 0.0, sum = 0.0;  ///< the residual error estimate's largest and summed interval
+  double headline_error = 0.0;    ///< the re-simulated headline state's deviation
+  int iterations = 0;
+  double wall_time = 0.0;  ///< seconds in the solver
+  SolverStatus status = SolverStatus::kNotSolved;
+};
+
 struct SolveReport {
   ProblemIdentity problem;
   CollocationOptions options;  ///< as solved (knots resolved)
@@ -95,6 +105,8 @@ struct SolveReport {
   /// With SolveOptions::check_derivatives: the check where the solve started (random
   /// multipliers) and where it ended (the solver's multipliers).
   std::optional<DerivativeCheck> derivatives_at_start, derivatives_at_solution;
+  /// The passes of a mesh refinement that ended here (refineMesh); empty for one solve.
+  std::vector<RefinementPass> refinement;
 
   bool hasIterate() const { return trajectory.numKnots() > 0; }
   /// The re-simulation's own check: finite, and headline_error within the problem's tolerance.
