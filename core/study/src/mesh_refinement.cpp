@@ -58,23 +58,24 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
     throw std::invalid_argument("the refinement limits must be at least 1 pass, 1 interval and a split in 2");
   SolveSetup pass = setup;
   CollocationOptions c = collocationOf(setup.problem, setup.options);
-  c.mesh = c.mesh.empty() ? uniformMesh(meshKnots(c, setup.problem.defaults.knots)) : c.mesh;
-  c.knots = 0;
+  const int knots = meshKnots(c, setup.problem.defaults.knots);  // the first pass: the setup's mesh, uniform if none
+  c.knots = c.mesh.empty() ? knots : 0;
   std::vector<RefinementPass> passes;
   SolveReport report;
   while (true) {
     pass.options.collocation = c;
     report = solve(pass);
-    passes.push_back({static_cast<int>(c.mesh.size()) - 1, report.residual.max, report.residual.sum,
+    passes.push_back({report.options.knots - 1, report.residual.max, report.residual.sum,
                       report.headline_error, report.solver.iterations, report.solver.wall_time,
                       report.solver.status});
     if (!report.solver.converged() || meetsTolerance(report, options.tolerance) ||
         static_cast<int>(passes.size()) >= options.max_passes)
       break;
-    std::vector<double> next = refinedMesh(c.mesh, report.residual.per_interval, options.tolerance,
-                                           residualOrder(c.transcription), options.max_split);
+    std::vector<double> next = refinedMesh(c.mesh.empty() ? uniformMesh(c.knots) : c.mesh, report.residual.per_interval,
+                                           options.tolerance, residualOrder(c.transcription), options.max_split);
     if (static_cast<int>(next.size()) - 1 > options.max_intervals) break;
     c.mesh = std::move(next);
+    c.knots = 0;
     pass.options.warm_start = report.trajectory;  // resampled onto the new mesh
   }
   report.refinement = std::move(passes);
