@@ -143,7 +143,7 @@ int finishSolve(const coopt::study::SolveReport& report, const coopt::SolveArgs&
     reportFailure(report, a.out);
     return kSolverFailed;
   }
-  if (report.solver.converged() && a.refine > 0.0 && !coopt::study::meetsTolerance(report, a.refine)) {
+  if (coopt::study::stoppedShort(report, a.refine)) {
     std::cerr << "coopt: the refinement stopped at its limit (" << report.refinement.size() << " solves, "
               << report.options.knots - 1 << " intervals) with the largest estimate " << report.residual.max
               << " above " << a.refine << "; " << a.out << "/solution.json left unchanged\n";

@@ -14,12 +14,7 @@ NativeResult::NativeResult(std::shared_ptr<const study::SolveReport> report, dou
       document_(report_->hasIterate() ? io::solutionDocument(*report_) : ""),
       refinement_tolerance_(refinement_tolerance) {}
 
-bool NativeResult::refinementUnmet() const {
-  return refinement_tolerance_ > 0.0 && report_->solver.converged() &&
-         !study::meetsTolerance(*report_, refinement_tolerance_);
-}
-
-int NativeResult::exitCode() const { return refinementUnmet() ? 1 : io::solveExitCode(*report_); }
+int NativeResult::exitCode() const { return study::stoppedShort(*report_, refinement_tolerance_) ? 1 : io::solveExitCode(*report_); }
 
 std::string NativeResult::summary() const {
   std::ostringstream out;
@@ -40,7 +35,7 @@ std::string NativeResult::failure() const {
       out << io::whyNotVerified(r);
       break;
     default:
-      if (refinementUnmet())
+      if (study::stoppedShort(*report_, refinement_tolerance_))
         out << "the refinement stopped at its limit (" << r.refinement.size() << " solves, " << r.options.knots - 1
             << " intervals) with the largest estimate " << r.residual.max << " above " << refinement_tolerance_;
       else if (!r.solver.converged())

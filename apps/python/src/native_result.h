@@ -31,7 +31,6 @@ class NativeResult {
   void save(const std::string& directory) const;
 
  private:
-  bool refinementUnmet() const;
   std::shared_ptr<const study::SolveReport> report_;
   std::string document_;
   double refinement_tolerance_;

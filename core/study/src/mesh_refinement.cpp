@@ -50,6 +50,10 @@ bool meetsTolerance(const SolveReport& report, double tolerance) {
   return !e.empty() && std::all_of(e.begin(), e.end(), [&](double v) { return v <= tolerance; });
 }
 
+bool stoppedShort(const SolveReport& report, double tolerance) {
+  return tolerance > 0.0 && report.solver.converged() && !meetsTolerance(report, tolerance);
+}
+
 SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options) {
   if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
     throw std::invalid_argument("the refinement tolerance must be a positive number (got " +

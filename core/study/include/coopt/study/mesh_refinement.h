@@ -60,4 +60,8 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
 /// True when every interval of the report meets the tolerance.
 bool meetsTolerance(const SolveReport& report, double tolerance);
 
+/// A refinement to `tolerance` (0: none asked for) that converged but reached a limit
+/// before every interval met it: a failure for the front ends (exit 1, SolveError).
+bool stoppedShort(const SolveReport& report, double tolerance);
+
 }  // namespace coopt::study
