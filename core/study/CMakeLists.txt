@@ -4,6 +4,7 @@
 coopt_add_library(coopt_study study SOURCES
   src/continuation.cpp
   src/mesh_ladder.cpp
+  src/input_switches.cpp
   src/mesh_refinement.cpp
   src/multistart.cpp
   src/optimum_clusters.cpp

@@ -38,7 +38,7 @@ function(expect_image path min_w min_h)
   endif()
 endfunction()
 
-set(figures states inputs normalised params resimulation residual filmstrip path)
+set(figures states inputs normalised params resimulation residual mesh filmstrip path)
 run(0 ${COOPT} list --plugin ${PLUGIN})
 string(REGEX MATCHALL "(^|\n)[a-z_]+  \\(" listed "${out}")
 foreach(entry IN LISTS listed)
@@ -54,7 +54,15 @@ foreach(entry IN LISTS listed)
   file(READ ${WORK}/${name}/report.html report)
   expect_in("${report}" "${name}")
   expect_in("${report}" "data:image/png;base64,")
+  expect_in("${report}" "alt='mesh.png'")
 endforeach()
+
+# A refined, non-uniform mesh (the passes in solution.json's refinement) draws its mesh figure.
+run(0 ${COOPT} solve cart_pole --refine 1e-6 --out ${WORK}/refined --plot)
+expect_image(${WORK}/refined/mesh.png 600 200)
+file(READ ${WORK}/refined/solution.json solution)
+expect_in("${solution}" "\"refinement\"")
+expect_in("${solution}" "\"mesh\"")
 
 # coopt plot on a saved result remakes the same set of files from solution.json alone.
 file(REMOVE ${WORK}/bat_perch/filmstrip.png ${WORK}/bat_perch/report.html)

@@ -1,5 +1,6 @@
-// Mesh refinement (coopt/study/mesh_refinement.h): the split rule, and refinement to a
-// tolerance on the brachistochrone against its closed form.
+// Mesh refinement (coopt/study/mesh_refinement.h): the split rule, the knots at switches,
+// and refinement to a tolerance on the brachistochrone and the mass rail against their
+// closed forms.
 #include "coopt/study/mesh_refinement.h"
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "brachistochrone/brachistochrone.h"
+#include "mass_rail/mass_rail.h"
 
 namespace coopt::study {
 namespace {
@@ -23,6 +25,66 @@ TEST(MeshRefinement, SplitsAnIntervalByItsPredictedErrorAndNoOther) {
   EXPECT_THROW(refinedMesh({0.0, 1.0}, {1.0, 2.0}, 1e-6, 4, 4), std::invalid_argument);
   EXPECT_EQ(residualOrder(Transcription::kHermiteSimpson), 4);
   EXPECT_EQ(residualOrder(Transcription::kLobatto5), 6);
+}
+
+TEST(MeshRefinement, BracketsASwitchByAShrinkingShareOfItsRamp) {
+  InputSwitch w;
+  w.time = 0.5;  // of a 2 s trajectory: at fraction 0.25
+  w.ramp_start = 0.4;
+  w.ramp_end = 0.6;
+  // d = max(0.005 * 0.2 / 2, sqrt(1e-10) / 4) = 5e-4 either side; the knot at 0.2 stays.
+  const std::vector<double> m = meshWithSwitchKnots({0.0, 0.2, 0.25, 0.3, 1.0}, {w}, 2.0, 1e-10, 0.005);
+  ASSERT_EQ(m.size(), 7u);
+  EXPECT_EQ(m[1], 0.2);
+  EXPECT_NEAR(m[2], 0.25 - 5e-4, 1e-15);
+  EXPECT_EQ(m[3], 0.25);
+  EXPECT_NEAR(m[4], 0.25 + 5e-4, 1e-15);
+  EXPECT_EQ(m[5], 0.3);
+  // A loose tolerance floors the bracket at sqrt(tol) / 4 = 0.025, and drops the knots inside it.
+  EXPECT_EQ(meshWithSwitchKnots({0.0, 0.24, 0.26, 1.0}, {w}, 2.0, 1e-2, 0.005),
+            (std::vector<double>{0.0, 0.225, 0.25, 0.275, 1.0}));
+  // A switch too near an end to bracket is left alone.
+  w.time = 1e-5;
+  EXPECT_EQ(meshWithSwitchKnots({0.0, 1.0}, {w}, 2.0, 1e-10, 0.005), (std::vector<double>{0.0, 1.0}));
+  // Resolved: a ramp at most sqrt(tol) t_f wide.
+  w.ramp_start = 0.0;
+  w.ramp_end = 2e-5;
+  EXPECT_TRUE(switchesResolved({w}, 2.0, 1e-10));
+  EXPECT_FALSE(switchesResolved({w}, 1.0, 1e-10));
+  EXPECT_TRUE(switchesResolved({}, 1.0, 1e-10));
+}
+
+// The cart's force jumps at t*/2 (mass_rail.h). From 20 knots, none at the switch, the
+// refinement finds it, knots land on it, and the ramp's excess time (t* / sqrt(1 - w^2 /
+// (3 T^2)) - t*, tests/problems/mass_rail) falls below 1e-9 s within three solves. Ipopt's
+// tolerance and its bound relaxation (each ~1e-8 in t_f) are tightened to see it.
+TEST(MeshRefinement, PutsKnotsOnTheCartsSwitchAndMeetsTheClosedForm) {
+  SolveSetup setup{mass_rail::makeProblem(), {}};
+  CollocationOptions c = setup.problem.defaults;
+  c.knots = 20;
+  setup.options.collocation = c;
+  setup.options.ipopt.tolerance = 1e-10;
+  setup.options.ipopt.bound_relax_factor = 0.0;
+  RefinementOptions r;
+  r.tolerance = 1e-9;
+  const SolveReport s = refineMesh(setup, r);
+  const double exact = setup.problem.reference.value;
+  ASSERT_TRUE(s.good()) << s.solver.message;
+  EXPECT_TRUE(meetsTolerance(s, r.tolerance));
+  EXPECT_LE(s.refinement.size(), 3u);
+  EXPECT_GT(s.refinement.front().objective - exact, 1e-4);  // the uniform mesh's ramp
+  EXPECT_LT(std::abs(s.solver.objective - exact), 1e-9);
+  ASSERT_EQ(s.refinement.back().switches.size(), 1u);
+  EXPECT_NEAR(s.refinement.back().switches[0].time, exact / 2, 1e-6);
+  double nearest = 1.0;
+  for (int k = 0; k < s.trajectory.numKnots(); ++k)
+    nearest = std::min(nearest, std::abs(s.trajectory.t(k) - exact / 2));
+  EXPECT_LT(nearest, 1e-6);
+  for (size_t k = 1; k < s.refinement.size(); ++k) {
+    EXPECT_TRUE(s.refinement[k].warm_started);
+    EXPECT_FALSE(s.refinement[k].restarted);
+    EXPECT_LE(s.refinement[k].iterations, 10);  // warm, from a small barrier parameter
+  }
 }
 
 TEST(MeshRefinement, MeetsTheToleranceAndTheClosedForm) {

@@ -142,10 +142,17 @@ json toJson(const SolveReport& s) {
   if (!s.options.mesh.empty()) j["collocation"]["mesh"] = s.options.mesh;  // the knots' fractions of t_f
   if (!s.refinement.empty()) {
     json passes = json::array();
-    for (const study::RefinementPass& p : s.refinement)
-      passes.push_back({{"intervals", p.intervals}, {"worst_estimate", p.worst}, {"summed_estimate", p.sum},
-                        {"resimulation_error", p.headline_error}, {"iterations", p.iterations},
-                        {"wall_time", p.wall_time}, {"status", statusName(p.status)}});
+    for (const study::RefinementPass& p : s.refinement) {
+      json switches = json::array();
+      for (const study::InputSwitch& w : p.switches)
+        switches.push_back({{"input", s.problem.input_names.at(w.input)}, {"time", w.time}, {"from", w.from},
+                            {"to", w.to}, {"ramp", {w.ramp_start, w.ramp_end}}});
+      passes.push_back({{"intervals", p.intervals}, {"tolerance", p.tolerance}, {"worst_estimate", p.worst},
+                        {"summed_estimate", p.sum}, {"resimulation_error", p.headline_error},
+                        {"objective", p.objective}, {"iterations", p.iterations}, {"wall_time", p.wall_time},
+                        {"status", statusName(p.status)}, {"warm_started", p.warm_started},
+                        {"restarted", p.restarted}, {"switches", switches}});
+    }
     j["refinement"] = passes;
   }
   j["solver"] = {{"iterations", s.solver.iterations},

@@ -171,7 +171,14 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
     for (const study::RefinementPass& p : r.refinement) out << " " << p.intervals;
     out << ", largest estimate";
     for (const study::RefinementPass& p : r.refinement) out << " " << format("%.2g", p.worst);
+    int restarts = 0;
+    for (const study::RefinementPass& p : r.refinement) restarts += p.restarted;
+    if (restarts > 0) out << ", " << restarts << " solved again from the guess (left the branch)";
     out << "\n";
+    for (const study::InputSwitch& w : r.refinement.back().switches)
+      out << "switch        " << p.input_names.at(w.input) << " " << format("%.6g", w.from) << " -> "
+          << format("%.6g", w.to) << " at t = " << format("%.9g", w.time) << " s (ramp "
+          << format("%.3g", w.ramp_end - w.ramp_start) << " s wide)\n";
   }
   out << "status        " << statusName(solver.status) << ": " << solver.message << "\n";
   out << "iterations    " << solver.iterations << " in " << format("%.3f", solver.wall_time) << " s (f "

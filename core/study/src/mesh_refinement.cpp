@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -45,14 +46,74 @@ std::vector<double> refinedMesh(const std::vector<double>& mesh, const std::vect
   return next;
 }
 
+std::vector<double> meshWithSwitchKnots(const std::vector<double>& mesh, const std::vector<InputSwitch>& switches,
+                                        double duration, double tolerance, double shrink) {
+  std::vector<double> next = mesh;
+  for (const InputSwitch& w : switches) {
+    const double s = w.time / duration;
+    const double d = std::max(shrink * (w.ramp_end - w.ramp_start) / duration, 0.25 * std::sqrt(tolerance));
+    if (!(s - d > 0.0 && s + d < 1.0)) continue;  // too near an end to bracket
+    next.erase(std::remove_if(next.begin(), next.end(), [&](double k) { return k > s - d && k < s + d; }),
+               next.end());
+    for (const double k : {s - d, s, s + d})
+      if (std::none_of(next.begin(), next.end(), [&](double m) { return std::abs(m - k) < 1e-3 * d; }))
+        next.push_back(k);
+    std::sort(next.begin(), next.end());
+  }
+  return next;
+}
+
+bool switchesResolved(const std::vector<InputSwitch>& switches, double duration, double tolerance) {
+  return std::all_of(switches.begin(), switches.end(), [&](const InputSwitch& w) {
+    return w.ramp_end - w.ramp_start <= std::sqrt(tolerance) * duration;
+  });
+}
+
 bool meetsTolerance(const SolveReport& report, double tolerance) {
   const std::vector<double>& e = report.residual.per_interval;
-  return !e.empty() && std::all_of(e.begin(), e.end(), [&](double v) { return v <= tolerance; });
+  return !e.empty() && std::all_of(e.begin(), e.end(), [&](double v) { return v <= tolerance; }) &&
+         (report.refinement.empty() ||
+          switchesResolved(report.refinement.back().switches, report.trajectory.duration(), tolerance));
 }
 
 bool stoppedShort(const SolveReport& report, double tolerance) {
   return tolerance > 0.0 && report.solver.converged() && !meetsTolerance(report, tolerance);
 }
+
+namespace {
+
+std::string numberText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+bool hasRawOption(const IpoptOptions& o, const std::string& name) {
+  return std::any_of(o.raw.begin(), o.raw.end(), [&](const auto& kv) { return kv.first == name; });
+}
+
+// A warm pass solved again from the guess when it failed or left the branch; the lower
+// converged objective is kept.
+SolveReport solvePass(const SolveSetup& pass, const IpoptOptions& cold_ipopt, const RefinementOptions& options,
+                      double previous_objective, RefinementPass& record) {
+  SolveReport report = solve(pass);
+  record.wall_time = report.solver.wall_time;
+  if (!record.warm_started) return report;
+  const double move = std::abs(report.solver.objective - previous_objective);
+  if (report.solver.converged() && move <= options.branch_jump * std::max(std::abs(previous_objective), 1e-12))
+    return report;
+  SolveSetup cold = pass;
+  cold.options.warm_start.reset();
+  cold.options.ipopt = cold_ipopt;
+  SolveReport again = solve(cold);
+  record.restarted = true;
+  record.wall_time += again.solver.wall_time;
+  if (again.solver.converged() && (!report.solver.converged() || again.solver.objective < report.solver.objective))
+    return again;
+  return report;
+}
+
+}  // namespace
 
 SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options) {
   if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
@@ -60,26 +121,45 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
                                 std::to_string(options.tolerance) + ")");
   if (options.max_passes < 1 || options.max_intervals < 1 || options.max_split < 2)
     throw std::invalid_argument("the refinement limits must be at least 1 pass, 1 interval and a split in 2");
-  SolveSetup pass = setup;
   CollocationOptions c = collocationOf(setup.problem, setup.options);
   const int knots = meshKnots(c, setup.problem.defaults.knots);  // the first pass: the setup's mesh, uniform if none
   c.knots = c.mesh.empty() ? knots : 0;
+  SolveSetup warm = setup;  // the warm passes' Ipopt settings
+  if (options.warm_mu_init > 0.0 && !hasRawOption(setup.options.ipopt, "mu_init"))
+    warm.options.ipopt.raw.emplace_back("mu_init", numberText(options.warm_mu_init));
   std::vector<RefinementPass> passes;
   SolveReport report;
+  SolveSetup pass = setup;
   while (true) {
     pass.options.collocation = c;
-    report = solve(pass);
-    passes.push_back({report.options.knots - 1, report.residual.max, report.residual.sum,
-                      report.headline_error, report.solver.iterations, report.solver.wall_time,
-                      report.solver.status});
-    if (!report.solver.converged() || meetsTolerance(report, options.tolerance) ||
-        static_cast<int>(passes.size()) >= options.max_passes)
-      break;
+    RefinementPass record;
+    record.tolerance = options.tolerance;
+    record.warm_started = !passes.empty();
+    report = solvePass(pass, setup.options.ipopt, options, passes.empty() ? 0.0 : passes.back().objective, record);
+    record.intervals = report.options.knots - 1;
+    record.worst = report.residual.max;
+    record.sum = report.residual.sum;
+    record.headline_error = report.headline_error;
+    record.objective = report.solver.objective;
+    record.iterations = report.solver.iterations;
+    record.status = report.solver.status;
+    if (options.place_switch_knots && report.hasIterate())
+      record.switches = bangBangSwitches(
+          CollocatedTrajectory(setup.problem.plant, report.options.transcription, report.trajectory),
+          setup.problem.input_bounds, options.switch_detection);
+    passes.push_back(record);
+    const double duration = report.trajectory.duration();
+    if (!report.solver.converged() || static_cast<int>(passes.size()) >= options.max_passes) break;
+    const bool residual_met = report.residual.max <= options.tolerance;
+    if (residual_met && switchesResolved(record.switches, duration, options.tolerance)) break;
     std::vector<double> next = refinedMesh(c.mesh.empty() ? uniformMesh(c.knots) : c.mesh, report.residual.per_interval,
                                            options.tolerance, residualOrder(c.transcription), options.max_split);
+    if (options.place_switch_knots)
+      next = meshWithSwitchKnots(next, record.switches, duration, options.tolerance, options.switch_shrink);
     if (static_cast<int>(next.size()) - 1 > options.max_intervals) break;
     c.mesh = std::move(next);
     c.knots = 0;
+    pass = warm;
     pass.options.warm_start = report.trajectory;  // resampled onto the new mesh
   }
   report.refinement = std::move(passes);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "coopt/study/mesh_refinement.h"
 #include "study/solve_with.h"
 
 namespace coopt {
@@ -67,6 +68,26 @@ TEST(BatPerch, AugmentedFormulationAgreesWithShared) {
   expectThesisOptimum(augmented);
   EXPECT_NEAR(augmented.trajectory.duration() / shared.trajectory.duration(), 1.0, 1e-6);
   EXPECT_LT(augmented.param_spread.maxCoeff(), 1e-9);  // kg: the copies agree
+}
+
+// Issue 19's target: a re-simulated pitch within 1e-7 rad on at most 200 intervals, where a
+// uniform mesh needs about 280 (docs/accuracy.md). The residual estimate is relative to each
+// state's range, the pitch's about pi, and the pitch error comes out near 0.15 TOL: TOL =
+// 5e-7. The passes stay on the default solve's branch (not the 276.6 ms optimum a cold
+// barrier parameter finds) and its t_f, which the refined mesh lowers by 5e-5 at most.
+TEST(BatPerch, RefinementReachesAPitchErrorOf1e7OnFewerThan200Intervals) {
+  const TrajectoryProblem problem = bat_perch::makeProblem();
+  study::SolveSetup setup{problem, {}};
+  study::RefinementOptions r;
+  r.tolerance = 5e-7;
+  const study::SolveReport s = study::refineMesh(setup, r);
+  ASSERT_TRUE(s.good()) << s.solver.message;
+  EXPECT_TRUE(study::meetsTolerance(s, r.tolerance));
+  EXPECT_LE(s.headline_error, 1e-7);
+  EXPECT_LE(s.options.knots - 1, 200);
+  const study::SolveReport uniform = solveWith(problem, problem.defaults);
+  EXPECT_NEAR(s.solver.objective / uniform.solver.objective, 1.0, 5e-5);
+  for (const study::RefinementPass& p : s.refinement) EXPECT_FALSE(p.restarted);
 }
 
 TEST(BatPerch, GuessDoesNotUseTheAnswer) {

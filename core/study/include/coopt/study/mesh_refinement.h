@@ -1,18 +1,33 @@
 // coopt/study/mesh_refinement.h: a solve refined until every interval's error estimate meets
-// a tolerance, with intervals added only where the estimate says they are needed.
+// a tolerance, with intervals added only where the estimate says they are needed, and
+// knots put where a bounded input switches.
 //
 //   coopt::study::RefinementOptions r;
 //   r.tolerance = 1e-7;                                  // on ResidualErrors::per_interval
 //   coopt::study::SolveReport s = coopt::study::refineMesh(setup, r);
-//   if (s.good() && s.residual.max <= r.tolerance) ...   // s.refinement: one entry per solve
+//   if (s.good() && coopt::study::meetsTolerance(s, r.tolerance)) ...  // s.refinement: one entry per solve
 //
 // Each pass solves on the current mesh (CollocationOptions::mesh; the first is the setup's,
 // uniform unless it gives one), warm-started from the pass before, then splits each interval
 // whose estimate e exceeds the tolerance into m = ceil((e / tol)^(1/q)) equal parts, q the
 // order at which the estimate falls with the step (residualOrder), at most max_split (Betts,
 // Practical Methods for Optimal Control, 2nd ed., section 4.7, without the order-reduction
-// estimate: where a switch lowers the order, the next pass splits again). It stops when
-// every interval meets the tolerance, the solver fails, or a limit is reached.
+// estimate: where a switch lowers the order, the next pass splits again).
+//
+// Switches (coopt/study/input_switches.h): the residual cannot see them, since a ramp where
+// the input should jump meets the dynamics; it costs the objective O(w^2) for a ramp of
+// relative width w instead. So each bang-bang switch found gets knots at its estimated
+// time s and at s +- d, d = max(switch_shrink * ramp, sqrt(tol) t_f / 4), and a switch
+// counts as resolved when its ramp is at most sqrt(tol) t_f wide.
+//
+// Warm passes start Ipopt's barrier at warm_mu_init, not at its default 0.1 which would
+// first push the point off every active bound and can land it on another local optimum
+// (the bat's 276.6 ms beside 265.8). A warm pass that fails, or whose objective moves by
+// more than branch_jump relative, is solved again from the problem's guess, and the lower
+// converged objective kept (the mesh ladder's rule, coopt/study/mesh_ladder.h).
+//
+// It stops when every interval meets the tolerance and every switch is resolved, the
+// solver fails, or a limit is reached.
 //
 // Pitfall: the estimate is the integrated residual of the collocation's polynomials (coopt/
 // residual_error.h), not the re-simulation error; each pass records both, and a problem's
@@ -22,6 +37,7 @@
 #include <vector>
 
 #include "coopt/collocation_options.h"
+#include "coopt/study/input_switches.h"
 #include "coopt/study/solve.h"
 #include "coopt/study/solve_report.h"
 
@@ -36,6 +52,17 @@ struct RefinementOptions {
   int max_intervals = 1000;
   /// An interval is split into at most this many per pass.
   int max_split = 4;
+  /// Ipopt's initial barrier parameter on warm passes (mu_init; 0: Ipopt's own). An
+  /// mu_init among the setup's raw Ipopt options wins.
+  double warm_mu_init = 1e-7;
+  /// A warm pass whose objective moves by more than this, relative, is solved again cold.
+  double branch_jump = 0.01;
+  /// Put knots at bang-bang switches (see the file comment).
+  bool place_switch_knots = true;
+  /// Each pass brackets a switch by this fraction of its last ramp's width, either side.
+  double switch_shrink = 0.005;
+  /// What counts as a switch.
+  SwitchDetection switch_detection;
 };
 
 /// The order q at which the residual estimate of one interval falls with its length h (e ~
@@ -49,6 +76,14 @@ int residualOrder(Transcription transcription);
 std::vector<double> refinedMesh(const std::vector<double>& mesh, const std::vector<double>& errors, double tolerance,
                                 int order, int max_split);
 
+/// `mesh` with knots at each switch's fraction s of `duration` and at s +- d (see the file
+/// comment), knots strictly between s - d and s + d dropped.
+std::vector<double> meshWithSwitchKnots(const std::vector<double>& mesh, const std::vector<InputSwitch>& switches,
+                                        double duration, double tolerance, double shrink);
+
+/// True when every switch's ramp is at most sqrt(tolerance) * duration wide.
+bool switchesResolved(const std::vector<InputSwitch>& switches, double duration, double tolerance);
+
 /// The equally spaced mesh of `knots` knots.
 std::vector<double> uniformMesh(int knots);
 
@@ -57,7 +92,8 @@ std::vector<double> uniformMesh(int knots);
 /// limit below 1 (and as solve() does).
 SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options);
 
-/// True when every interval of the report meets the tolerance.
+/// True when every interval of the report meets the tolerance, and the switches of its last
+/// refinement pass, if any, are resolved.
 bool meetsTolerance(const SolveReport& report, double tolerance);
 
 /// A refinement to `tolerance` (0: none asked for) that converged but reached a limit

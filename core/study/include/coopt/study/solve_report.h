@@ -25,6 +25,7 @@
 #include "coopt/open_loop_verification.h"
 #include "coopt/residual_error.h"
 #include "coopt/solver_stats.h"
+#include "coopt/study/input_switches.h"
 #include "coopt/trajectory.h"
 #include "coopt/trajectory_problem.h"
 
@@ -68,11 +69,16 @@ struct DrawingFrame {
 /// One solve of a mesh refinement (coopt/study/mesh_refinement.h).
 struct RefinementPass {
   int intervals = 0;
+  double tolerance = 0.0;         ///< what the refinement asks of every interval's estimate
   double worst = 0.0, sum = 0.0;  ///< the residual error estimate's largest and summed interval
   double headline_error = 0.0;    ///< the re-simulated headline state's deviation
-  int iterations = 0;
-  double wall_time = 0.0;  ///< seconds in the solver
+  double objective = 0.0;         ///< SI
+  int iterations = 0;             ///< of the solve kept (the restart's, if restarted)
+  double wall_time = 0.0;         ///< seconds in the solver, a restart included
   SolverStatus status = SolverStatus::kNotSolved;
+  bool warm_started = false;  ///< started from the pass before (all but the first)
+  bool restarted = false;     ///< the warm start failed or left the branch: solved again from the guess
+  std::vector<InputSwitch> switches;  ///< bang-bang switches found in this pass's solution
 };
 
 struct SolveReport {
