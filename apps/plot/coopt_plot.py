@@ -5,8 +5,8 @@ Usage:
     /usr/bin/python3 apps/plot/coopt_plot.py DIR
 
 Reads DIR/solution.json (written by `coopt solve --out DIR`) and writes into DIR the figures
-states, inputs, normalised, params, resimulation, residual, filmstrip and path (each .png and
-.svg), animation.gif and report.html, printing each file written. Figures whose optional data
+states, inputs, normalised, params, resimulation, residual, mesh, filmstrip and path (each .png
+and .svg), animation.gif and report.html, printing each file written. Figures whose optional data
 (bounds, resimulation, drawing) is absent are skipped. Exit status: 0 done; 2 bad input
 (solution.json missing, not JSON, or a required field missing or malformed, named on stderr);
 1 any other failure. Each file goes to a temporary name in DIR and is renamed into place, so
@@ -26,6 +26,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
+from matplotlib.ticker import LogFormatter  # noqa: E402
 
 UNBOUNDED = 1e19  # a bound of at least this size, or null, means "no bound"
 REQUIRED = {"": ["problem", "status", "final_time", "objective", "state_names", "input_names", "param_names",
@@ -272,19 +273,64 @@ def fig_resimulation(s, out):
     out.figure(fig, "resimulation")
 
 
-def fig_residual(s, out):
-    e, knots = s.per_interval, s.raw["collocation"]["knots"]
-    if not len(e):
-        return
+def intervals(s):
+    """(knot times, error estimate per interval): the knots are every step-th node (the nodes
+    between them are interior, for lglN), else the mesh's fractions of t_f, else equal steps."""
+    e, c = s.per_interval, s.raw["collocation"]
+    knots = c["knots"]
     step = (len(s.t) - 1) // (knots - 1) if isinstance(knots, int) and knots > 1 else 0
     edges = s.t[::step] if step and (len(s.t) - 1) % (knots - 1) == 0 else []
-    edges = edges if len(edges) == len(e) + 1 else np.linspace(0.0, s.tf, len(e) + 1)
+    if len(edges) != len(e) + 1:
+        try:
+            edges = np.asarray(nulls(c["mesh"]), dtype=float) * s.tf
+        except (KeyError, TypeError, ValueError):
+            edges = []
+    return edges if len(edges) == len(e) + 1 else np.linspace(0.0, s.tf, len(e) + 1), e
+
+
+def fig_residual(s, out):
+    edges, e = intervals(s)
+    if not len(e):
+        return
     fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
     ax.stairs(np.where(e > 0, e, np.nan), edges, lw=1.4, baseline=None)
     ax.set_yscale("log")
     ax.set(xlabel="time [s] (a step per knot interval)", ylabel="error estimate (fraction of the state's range)",
            title=f"{s.problem}: residual error per interval (max {s.res_max:.3g}, sum {s.res_sum:.3g})")
     out.figure(fig, "residual")
+
+
+def fig_mesh(s, out):
+    edges, e = intervals(s)
+    h = np.diff(edges)
+    if not len(e) or not (h > 0).all():
+        return
+    passes = s.raw.get("refinement")
+    passes = [p for p in passes if isinstance(p, dict)] if isinstance(passes, list) else []
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, constrained_layout=True, figsize=(8, 6))
+    top.stairs(1 / h, edges, lw=1.4, baseline=None)
+    top.vlines(edges, 0, 0.05, color="k", lw=0.6, alpha=0.6, transform=top.get_xaxis_transform())  # the knots
+    top.set_yscale("log")
+    lo, hi = float(np.min(1 / h)), float(np.max(1 / h))
+    top.set_ylim(min(lo / 1.5, math.sqrt(lo * hi) / 4), max(hi * 1.5, math.sqrt(lo * hi) * 4))  # a uniform mesh too
+    top.yaxis.set_major_formatter(LogFormatter())  # 20, 300: not 2 x 10^1
+    top.yaxis.set_minor_formatter(LogFormatter(minor_thresholds=(2, 0.5)))
+    uniform = np.allclose(h, h[0], rtol=1e-9)
+    top.set(ylabel="intervals per second (1 / h)",
+            title=f"mesh density: {len(h)} intervals, " + (f"uniform, h = {h[0]:.3g} s" if uniform else
+                                                           f"h from {h.min():.3g} to {h.max():.3g} s") + " (ticks: knots)")
+    bottom.stairs(np.where(e > 0, e, np.nan), edges, lw=1.4, baseline=None, color="C1")
+    tol = passes[-1].get("tolerance") if passes else None
+    if isinstance(tol, (int, float)) and math.isfinite(tol) and tol > 0:  # a pass that records its TOL
+        bottom.axhline(tol, color="#b2182b", ls="--", lw=1.2, label=f"refinement tolerance {tol:.3g}")
+        bottom.legend()
+    bottom.set_yscale("log")
+    bottom.set(xlabel="time [s] (a step per knot interval)", ylabel="error estimate",
+               title=f"residual error per interval (max {s.res_max:.3g}, sum {s.res_sum:.3g})")
+    bottom.set_xlim(edges[0], edges[-1])
+    counts = " ".join(str(p.get("intervals", "?")) for p in passes)
+    fig.suptitle(f"{s.problem}: mesh" + (f"\nrefined in {len(passes)} passes: intervals {counts}" if passes else ""))
+    out.figure(fig, "mesh")
 
 
 def draw(ax, bodies, colors, alpha=1.0, dx=0.0, dot=True):
@@ -397,7 +443,7 @@ th, td { text-align: left; padding: 5px 14px; border-bottom: 1px solid #e3e3e3; 
 th { font-weight: 600; color: #444; white-space: nowrap; }
 .ok, .bad { color: #fff; padding: 1px 7px; border-radius: 3px; font-weight: 600; }
 .ok { background: #1a7f37; } .bad { background: #b42318; }
-.grid { display: grid; grid-template-columns: 1fr 1fr; gap: 16px; }
+.grid { display: grid; grid-template-columns: 1fr 1fr; grid-auto-flow: dense; gap: 16px; }
 figure { margin: 0; background: #fff; border: 1px solid #e3e3e3; padding: 8px; text-align: center; }
 figure.wide { grid-column: 1 / -1; } img { max-width: 100%; height: auto; }
 figcaption { font-size: 12px; color: #666; }"""
@@ -446,7 +492,8 @@ def report(s, out):
 def render(s, directory):
     out = Output(directory)
     with plt.rc_context(STYLE):
-        for figure in (fig_states, fig_inputs, fig_normalised, fig_params, fig_resimulation, fig_residual):
+        for figure in (fig_states, fig_inputs, fig_normalised, fig_params, fig_resimulation, fig_residual,
+                       fig_mesh):
             figure(s, out)
         if s.frames:
             for figure in (fig_filmstrip, fig_path, animation_gif):
