@@ -11,3 +11,7 @@ target_link_libraries(coopt_convergence PRIVATE coopt::study coopt::problems CLI
 # Whole solves, repeated: iterations, medians, our share of the time, growth with K.
 add_executable(coopt_solve_benchmark solve_benchmark.cpp)
 target_link_libraries(coopt_solve_benchmark PRIVATE coopt::ipopt coopt::problems CLI11::CLI11 coopt_warnings)
+
+# Mesh refinement against uniform meshes: time and nodes to a re-simulation error.
+add_executable(coopt_time_to_accuracy time_to_accuracy_benchmark.cpp)
+target_link_libraries(coopt_time_to_accuracy PRIVATE coopt::study coopt::problems CLI11::CLI11 coopt_warnings)

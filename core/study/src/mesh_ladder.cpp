@@ -10,18 +10,6 @@
 namespace coopt::study {
 namespace {
 
-// The largest re-simulation error of any state as a fraction of that state's range.
-double scaledResimError(const SolveReport& r) {
-  const Eigen::VectorXd range = r.trajectory.x.colwise().maxCoeff() - r.trajectory.x.colwise().minCoeff();
-  double worst = 0.0;
-  for (Eigen::Index j = 0; j < range.size(); ++j) {
-    const double e = r.verification.max_state_error(j) / (range(j) > 1e-12 ? range(j) : 1.0);
-    if (std::isnan(e)) return std::numeric_limits<double>::quiet_NaN();
-    worst = std::max(worst, e);
-  }
-  return worst;
-}
-
 LadderRung solveRung(const TrajectoryProblem& problem, CollocationOptions options, int intervals,
                      const IpoptOptions& ipopt, const Trajectory* warm_start, Trajectory* solution) {
   options.knots = intervals + 1;
@@ -40,8 +28,7 @@ LadderRung solveRung(const TrajectoryProblem& problem, CollocationOptions option
   rung.objective = o.solver.objective;
   if (o.trajectory.numKnots() > 0) {
     rung.nodes = o.trajectory.numKnots();
-    rung.resim_error = o.verification.max_state_error.size() ? scaledResimError(o)
-                                                                     : std::numeric_limits<double>::quiet_NaN();
+    rung.resim_error = scaledResimError(o);
     rung.max_defect = o.max_defect;
     rung.max_interval_error = o.residual.max;
     rung.sum_interval_error = o.residual.sum;
@@ -51,6 +38,18 @@ LadderRung solveRung(const TrajectoryProblem& problem, CollocationOptions option
 }
 
 }  // namespace
+
+double scaledResimError(const SolveReport& r) {
+  if (r.verification.max_state_error.size() == 0) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::VectorXd range = r.trajectory.x.colwise().maxCoeff() - r.trajectory.x.colwise().minCoeff();
+  double worst = 0.0;
+  for (Eigen::Index j = 0; j < range.size(); ++j) {
+    const double e = r.verification.max_state_error(j) / (range(j) > 1e-12 ? range(j) : 1.0);
+    if (std::isnan(e)) return std::numeric_limits<double>::quiet_NaN();
+    worst = std::max(worst, e);
+  }
+  return worst;
+}
 
 std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcription transcription,
                                   std::vector<int> intervals, const IpoptOptions& ipopt) {

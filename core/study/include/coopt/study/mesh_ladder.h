@@ -19,6 +19,7 @@
 
 #include "coopt/collocation_options.h"
 #include "coopt/ipopt_options.h"
+#include "coopt/study/solve_report.h"
 #include "coopt/trajectory_problem.h"
 
 namespace coopt::study {
@@ -34,6 +35,11 @@ struct LadderRung {
   double resim_error = 0.0;  ///< max over states of the re-simulation error / state range
   double max_defect = 0.0, max_interval_error = 0.0, sum_interval_error = 0.0;
 };
+
+/// The largest re-simulation error of any state as a fraction of that state's range over
+/// the nodes (1 where it does not move): the ladder's and the time-to-accuracy benchmark's
+/// measure of accuracy. NaN when the report has no re-simulation or any error is NaN.
+double scaledResimError(const SolveReport& report);
 
 /// Solves every rung (see the file comment); rungs come back sorted by interval count.
 std::vector<LadderRung> runLadder(const TrajectoryProblem& problem, Transcription transcription,
