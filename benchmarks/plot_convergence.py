@@ -15,10 +15,11 @@ Usage:
 Writes OUTDIR/convergence_<problem>.png for each problem and OUTDIR/convergence.png
 with one row per problem, and prints the paths written.
 """
-import csv
 import math
 import os
 import sys
+
+import benchmark_csv
 
 import matplotlib
 matplotlib.use("Agg")
@@ -40,31 +41,14 @@ def usable(r):
 MARKERS = "os^Dv<>ph*"
 
 
+def convert(r):
+    r["order"], r["intervals"] = int(r["order"]), int(r["intervals"])
+    for column, _ in PANELS:
+        r[column] = float(r[column])  # accepts "nan" and "inf"
+
+
 def read_rows(path):
-    if not os.path.isfile(path):
-        sys.exit(f"error: CSV file not found: {path}")
-    with open(path, newline="") as f:
-        reader = csv.DictReader(f)
-        if not reader.fieldnames:
-            sys.exit(f"error: {path} is empty (no header row)")
-        missing = [c for c in REQUIRED if c not in reader.fieldnames]
-        if missing:
-            sys.exit(f"error: {path} lacks column(s): {', '.join(missing)}")
-        rows = []
-        for r in reader:
-            where = f"error: {path}:{reader.line_num}:"
-            if None in r.values():
-                sys.exit(f"{where} fewer fields than the header")
-            try:
-                r["order"], r["intervals"] = int(r["order"]), int(r["intervals"])
-                for column, _ in PANELS:
-                    r[column] = float(r[column])  # accepts "nan" and "inf"
-            except ValueError:
-                sys.exit(f"{where} non-numeric order, intervals or error value")
-            rows.append(r)
-    if not rows:
-        sys.exit(f"error: {path} has no data rows")
-    return rows
+    return benchmark_csv.read_rows(path, REQUIRED, convert, "order, intervals or error value")
 
 
 def draw_problem(axes, rows, problem, style):

@@ -14,10 +14,11 @@ Usage:
 Writes OUTDIR/time_to_accuracy.png and OUTDIR/time_to_accuracy.svg, and prints the paths
 written.
 """
-import csv
 import math
 import os
 import sys
+
+import benchmark_csv
 
 import matplotlib
 matplotlib.use("Agg")
@@ -56,36 +57,19 @@ def label_offsets(points):
     return offsets
 
 
+def convert(r):
+    if r["method"] not in {m for m, _, _ in METHODS}:
+        raise ValueError(f"unknown method '{r['method']}' (uniform or refined)")
+    r["reached"] = int(r["reached"]) != 0
+    r["nodes"] = int(r["nodes"])
+    for column in ("target", "wall_time_s"):
+        r[column] = float(r[column])  # accepts "nan" and "inf"
+    if not (math.isfinite(r["target"]) and r["target"] > 0):
+        raise ValueError("target must be positive and finite")
+
+
 def read_rows(path):
-    if not os.path.isfile(path):
-        sys.exit(f"error: CSV file not found: {path}")
-    with open(path, newline="") as f:
-        reader = csv.DictReader(f)
-        if not reader.fieldnames:
-            sys.exit(f"error: {path} is empty (no header row)")
-        missing = [c for c in REQUIRED if c not in reader.fieldnames]
-        if missing:
-            sys.exit(f"error: {path} lacks column(s): {', '.join(missing)}")
-        rows = []
-        for r in reader:
-            where = f"error: {path}:{reader.line_num}:"
-            if None in r.values():
-                sys.exit(f"{where} fewer fields than the header")
-            if r["method"] not in {m for m, _, _ in METHODS}:
-                sys.exit(f"{where} unknown method '{r['method']}' (uniform or refined)")
-            try:
-                r["reached"] = int(r["reached"]) != 0
-                r["nodes"] = int(r["nodes"])
-                for column in ("target", "wall_time_s"):
-                    r[column] = float(r[column])  # accepts "nan" and "inf"
-            except ValueError:
-                sys.exit(f"{where} non-numeric reached, nodes, target or wall time")
-            if not (math.isfinite(r["target"]) and r["target"] > 0):
-                sys.exit(f"{where} target must be positive and finite")
-            rows.append(r)
-    if not rows:
-        sys.exit(f"error: {path} has no data rows")
-    return rows
+    return benchmark_csv.read_rows(path, REQUIRED, convert, "reached, nodes, target or wall time")
 
 
 def draw_problem(ax, rows, problem, style):
