@@ -2,9 +2,10 @@
 # sweeps, Pareto fronts, multi-start and its in-process executor, clustering, the mesh
 # ladder. Takes typed values only: no command-line text, no files, nothing printed.
 coopt_add_library(coopt_study study SOURCES
+  src/constraint_junctions.cpp
   src/continuation.cpp
-  src/mesh_ladder.cpp
   src/input_switches.cpp
+  src/mesh_ladder.cpp
   src/mesh_refinement.cpp
   src/multistart.cpp
   src/optimum_clusters.cpp

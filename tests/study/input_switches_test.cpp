@@ -51,10 +51,10 @@ TEST(InputSwitches, ASlowTransitionOrOneBoundIsNoSwitch) {
                   .empty());
   // Leaves the upper bound and comes back, never reaching the lower one.
   EXPECT_TRUE(bangBangSwitches(railWith({F, F, F, 0.0, F, F, F, F, F, F, F}), kForce).empty());
-  // No bounds, or a bound it only approaches to 1 % of the range.
+  // No bounds, or a bound it only approaches to 5 % of the range.
   EXPECT_TRUE(bangBangSwitches(railWith({F, F, F, F, F, -F, -F, -F, -F, -F, -F}), Box{}).empty());
-  EXPECT_TRUE(bangBangSwitches(railWith({F, F, F, F, F, -0.98 * F, -0.98 * F, -0.98 * F, -0.98 * F, -0.98 * F,
-                                         -0.98 * F}),
+  EXPECT_TRUE(bangBangSwitches(railWith({F, F, F, F, F, -0.9 * F, -0.9 * F, -0.9 * F, -0.9 * F, -0.9 * F,
+                                         -0.9 * F}),
                                kForce)
                   .empty());
 }

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "brachistochrone/brachistochrone.h"
+#include "brachistochrone_floor/brachistochrone_floor.h"
 #include "mass_rail/mass_rail.h"
 
 namespace coopt::study {
@@ -32,20 +33,32 @@ TEST(MeshRefinement, BracketsASwitchByAShrinkingShareOfItsRamp) {
   w.time = 0.5;  // of a 2 s trajectory: at fraction 0.25
   w.ramp_start = 0.4;
   w.ramp_end = 0.6;
-  // d = max(0.005 * 0.2 / 2, sqrt(1e-10) / 4) = 5e-4 either side; the knot at 0.2 stays.
-  const std::vector<double> m = meshWithSwitchKnots({0.0, 0.2, 0.25, 0.3, 1.0}, {w}, 2.0, 1e-10, 0.005);
+  // d = max(0.005 * 0.2, sqrt(1e-10) * 2 / 4) = 1e-3 s either side, 5e-4 of t_f; the knot at 0.2 stays.
+  const std::vector<KnotTarget> t = switchTargets({w}, 2.0, 1e-10, 0.005);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].time, 0.5);
+  EXPECT_NEAR(t[0].half_width, 1e-3, 1e-15);
+  const std::vector<double> m = meshWithKnotsAt({0.0, 0.2, 0.25, 0.3, 1.0}, t, 2.0);
   ASSERT_EQ(m.size(), 7u);
   EXPECT_EQ(m[1], 0.2);
   EXPECT_NEAR(m[2], 0.25 - 5e-4, 1e-15);
   EXPECT_EQ(m[3], 0.25);
   EXPECT_NEAR(m[4], 0.25 + 5e-4, 1e-15);
   EXPECT_EQ(m[5], 0.3);
-  // A loose tolerance floors the bracket at sqrt(tol) / 4 = 0.025, and drops the knots inside it.
-  EXPECT_EQ(meshWithSwitchKnots({0.0, 0.24, 0.26, 1.0}, {w}, 2.0, 1e-2, 0.005),
+  // A loose tolerance floors the bracket at sqrt(tol) t_f / 4 = 0.05 s, and drops the knots inside it.
+  EXPECT_EQ(meshWithKnotsAt({0.0, 0.24, 0.26, 1.0}, switchTargets({w}, 2.0, 1e-2, 0.005), 2.0),
             (std::vector<double>{0.0, 0.225, 0.25, 0.275, 1.0}));
-  // A switch too near an end to bracket is left alone.
-  w.time = 1e-5;
-  EXPECT_EQ(meshWithSwitchKnots({0.0, 1.0}, {w}, 2.0, 1e-10, 0.005), (std::vector<double>{0.0, 1.0}));
+  // A target too near an end to bracket, or of no width, is left alone.
+  EXPECT_EQ(meshWithKnotsAt({0.0, 1.0}, {{1e-5, 1e-3}, {0.5, 0.0}}, 2.0), (std::vector<double>{0.0, 1.0}));
+  // A junction is bracketed by a share of the interval that holds it.
+  ConstraintJunction j;
+  j.time = 0.3;
+  j.bracket_start = 0.2;
+  j.bracket_end = 0.4;
+  const std::vector<KnotTarget> jt = junctionTargets({j}, 0.1);
+  ASSERT_EQ(jt.size(), 1u);
+  EXPECT_EQ(jt[0].time, 0.3);
+  EXPECT_NEAR(jt[0].half_width, 0.02, 1e-15);
   // Resolved: a ramp at most sqrt(tol) t_f wide.
   w.ramp_start = 0.0;
   w.ramp_end = 2e-5;
@@ -85,6 +98,25 @@ TEST(MeshRefinement, PutsKnotsOnTheCartsSwitchAndMeetsTheClosedForm) {
     EXPECT_FALSE(s.refinement[k].restarted);
     EXPECT_LE(s.refinement[k].iterations, 10);  // warm, from a small barrier parameter
   }
+}
+
+// The floor's arc begins at t_j = pi sqrt(c / (2 g)) (brachistochrone_floor.h): the refined
+// mesh has a knot within 1e-3 s of it, and t_f meets the closed form to 1e-7 relative.
+TEST(MeshRefinement, PutsAKnotWhereThePathConstraintBecomesActive) {
+  namespace bf = brachistochrone_floor;
+  SolveSetup setup{bf::makeProblem(), {}};
+  RefinementOptions r;
+  r.tolerance = 1e-8;
+  const SolveReport s = refineMesh(setup, r);
+  ASSERT_TRUE(s.good()) << s.solver.message;
+  EXPECT_TRUE(meetsTolerance(s, r.tolerance));
+  const double t_j = bf::kPi * std::sqrt(bf::kFloorDepth / (2.0 * bf::kGravity));
+  ASSERT_GE(s.refinement.size(), 2u);
+  ASSERT_EQ(s.refinement[s.refinement.size() - 2].junctions.size(), 1u);  // the pass that placed the knots
+  double nearest = 1.0;
+  for (const double k : s.options.mesh) nearest = std::min(nearest, std::abs(k * s.trajectory.duration() - t_j));
+  EXPECT_LT(nearest, 1e-3);
+  EXPECT_NEAR(s.solver.objective, bf::optimalTime(bf::kFloorDepth), 1e-7 * s.solver.objective);
 }
 
 TEST(MeshRefinement, MeetsTheToleranceAndTheClosedForm) {

@@ -147,11 +147,16 @@ json toJson(const SolveReport& s) {
       for (const study::InputSwitch& w : p.switches)
         switches.push_back({{"input", s.problem.input_names.at(w.input)}, {"time", w.time}, {"from", w.from},
                             {"to", w.to}, {"ramp", {w.ramp_start, w.ramp_end}}});
+      json junctions = json::array();
+      for (const study::ConstraintJunction& c : p.junctions)
+        junctions.push_back({{"what", c.what}, {"entering", c.entering}, {"time", c.time},
+                             {"bracket", {c.bracket_start, c.bracket_end}}});
       passes.push_back({{"intervals", p.intervals}, {"tolerance", p.tolerance}, {"worst_estimate", p.worst},
                         {"summed_estimate", p.sum}, {"resimulation_error", p.headline_error},
                         {"objective", p.objective}, {"iterations", p.iterations}, {"wall_time", p.wall_time},
                         {"status", statusName(p.status)}, {"warm_started", p.warm_started},
-                        {"restarted", p.restarted}, {"switches", switches}});
+                        {"restarted", p.restarted}, {"switches", switches},
+                        {"junctions", junctions}});
     }
     j["refinement"] = passes;
   }

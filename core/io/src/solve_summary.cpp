@@ -179,6 +179,9 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
       out << "switch        " << p.input_names.at(w.input) << " " << format("%.6g", w.from) << " -> "
           << format("%.6g", w.to) << " at t = " << format("%.9g", w.time) << " s (ramp "
           << format("%.3g", w.ramp_end - w.ramp_start) << " s wide)\n";
+    for (const study::ConstraintJunction& c : r.refinement.back().junctions)
+      out << "junction      " << c.what << (c.entering ? " reaches its bound" : " leaves its bound") << " at t = "
+          << format("%.6g", c.time) << " s\n";
   }
   out << "status        " << statusName(solver.status) << ": " << solver.message << "\n";
   out << "iterations    " << solver.iterations << " in " << format("%.3f", solver.wall_time) << " s (f "

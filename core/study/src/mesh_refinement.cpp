@@ -46,13 +46,26 @@ std::vector<double> refinedMesh(const std::vector<double>& mesh, const std::vect
   return next;
 }
 
-std::vector<double> meshWithSwitchKnots(const std::vector<double>& mesh, const std::vector<InputSwitch>& switches,
-                                        double duration, double tolerance, double shrink) {
+std::vector<KnotTarget> switchTargets(const std::vector<InputSwitch>& switches, double duration, double tolerance,
+                                      double shrink) {
+  std::vector<KnotTarget> targets;
+  for (const InputSwitch& w : switches)
+    targets.push_back({w.time, std::max(shrink * (w.ramp_end - w.ramp_start), 0.25 * std::sqrt(tolerance) * duration)});
+  return targets;
+}
+
+std::vector<KnotTarget> junctionTargets(const std::vector<ConstraintJunction>& junctions, double shrink) {
+  std::vector<KnotTarget> targets;
+  for (const ConstraintJunction& j : junctions) targets.push_back({j.time, shrink * (j.bracket_end - j.bracket_start)});
+  return targets;
+}
+
+std::vector<double> meshWithKnotsAt(const std::vector<double>& mesh, const std::vector<KnotTarget>& targets,
+                                    double duration) {
   std::vector<double> next = mesh;
-  for (const InputSwitch& w : switches) {
-    const double s = w.time / duration;
-    const double d = std::max(shrink * (w.ramp_end - w.ramp_start) / duration, 0.25 * std::sqrt(tolerance));
-    if (!(s - d > 0.0 && s + d < 1.0)) continue;  // too near an end to bracket
+  for (const KnotTarget& target : targets) {
+    const double s = target.time / duration, d = target.half_width / duration;
+    if (!(d > 0.0 && s - d > 0.0 && s + d < 1.0)) continue;  // too near an end to bracket
     next.erase(std::remove_if(next.begin(), next.end(), [&](double k) { return k > s - d && k < s + d; }),
                next.end());
     for (const double k : {s - d, s, s + d})
@@ -143,10 +156,13 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
     record.objective = report.solver.objective;
     record.iterations = report.solver.iterations;
     record.status = report.solver.status;
-    if (options.place_switch_knots && report.hasIterate())
-      record.switches = bangBangSwitches(
-          CollocatedTrajectory(setup.problem.plant, report.options.transcription, report.trajectory),
-          setup.problem.input_bounds, options.switch_detection);
+    if (report.hasIterate() && (options.place_switch_knots || options.place_junction_knots)) {
+      const CollocatedTrajectory solution(setup.problem.plant, report.options.transcription, report.trajectory);
+      if (options.place_switch_knots)
+        record.switches = bangBangSwitches(solution, setup.problem.input_bounds, options.switch_detection);
+      if (options.place_junction_knots)
+        record.junctions = constraintJunctions(solution, setup.problem, options.junction_detection);
+    }
     passes.push_back(record);
     const double duration = report.trajectory.duration();
     if (!report.solver.converged() || static_cast<int>(passes.size()) >= options.max_passes) break;
@@ -154,8 +170,10 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
     if (residual_met && switchesResolved(record.switches, duration, options.tolerance)) break;
     std::vector<double> next = refinedMesh(c.mesh.empty() ? uniformMesh(c.knots) : c.mesh, report.residual.per_interval,
                                            options.tolerance, residualOrder(c.transcription), options.max_split);
-    if (options.place_switch_knots)
-      next = meshWithSwitchKnots(next, record.switches, duration, options.tolerance, options.switch_shrink);
+    std::vector<KnotTarget> targets = junctionTargets(record.junctions, options.junction_shrink);
+    for (const KnotTarget& t : switchTargets(record.switches, duration, options.tolerance, options.switch_shrink))
+      targets.push_back(t);  // last: a switch's bracket wins over a junction's near it
+    next = meshWithKnotsAt(next, targets, duration);
     if (static_cast<int>(next.size()) - 1 > options.max_intervals) break;
     c.mesh = std::move(next);
     c.knots = 0;

@@ -17,7 +17,7 @@
 //
 // Pitfalls: only bound-to-bound ramps no longer than max_ramp_intervals count; an input
 // that leaves a bound smoothly (a junction with an unconstrained arc) is not a switch. A
-// node is at a bound when within at_bound of the bound range of it.
+// node is at a bound when within at_bound of the input's bound range.
 #pragma once
 
 #include <vector>
@@ -35,8 +35,9 @@ struct InputSwitch {
 };
 
 struct SwitchDetection {
-  /// A node is at a bound within this fraction of the input's bound range.
-  double at_bound = 1e-3;
+  /// A node is at a bound within this fraction of the input's bound range. An interior
+  /// point stops short of an active bound: the bat's fore-limb torque at 0.9979 of it.
+  double at_bound = 1e-2;
   /// A ramp spanning more intervals than this is a smooth transition, not a switch.
   int max_ramp_intervals = 3;
 };

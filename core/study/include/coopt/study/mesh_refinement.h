@@ -20,6 +20,12 @@
 // time s and at s +- d, d = max(switch_shrink * ramp, sqrt(tol) t_f / 4), and a switch
 // counts as resolved when its ramp is at most sqrt(tol) t_f wide.
 //
+// Junctions (coopt/study/constraint_junctions.h), where a state bound or a path constraint
+// becomes active or stops being so, get knots at their estimate s and s +- d, d =
+// junction_shrink times the interval that holds it. The residual does see a junction
+// (the kink it leaves in the input raises the estimate there), so these knots only help;
+// no pass is added for them.
+//
 // Warm passes start Ipopt's barrier at warm_mu_init, not at its default 0.1 which would
 // first push the point off every active bound and can land it on another local optimum
 // (the bat's 276.6 ms beside 265.8). A warm pass that fails, or whose objective moves by
@@ -37,6 +43,7 @@
 #include <vector>
 
 #include "coopt/collocation_options.h"
+#include "coopt/study/constraint_junctions.h"
 #include "coopt/study/input_switches.h"
 #include "coopt/study/solve.h"
 #include "coopt/study/solve_report.h"
@@ -63,6 +70,12 @@ struct RefinementOptions {
   double switch_shrink = 0.005;
   /// What counts as a switch.
   SwitchDetection switch_detection;
+  /// Put knots at the junctions of constrained arcs (see the file comment).
+  bool place_junction_knots = true;
+  /// Each pass brackets a junction by this fraction of the interval that holds it, either side.
+  double junction_shrink = 0.1;
+  /// What counts as an arc.
+  JunctionDetection junction_detection;
 };
 
 /// The order q at which the residual estimate of one interval falls with its length h (e ~
@@ -76,10 +89,23 @@ int residualOrder(Transcription transcription);
 std::vector<double> refinedMesh(const std::vector<double>& mesh, const std::vector<double>& errors, double tolerance,
                                 int order, int max_split);
 
-/// `mesh` with knots at each switch's fraction s of `duration` and at s +- d (see the file
-/// comment), knots strictly between s - d and s + d dropped.
-std::vector<double> meshWithSwitchKnots(const std::vector<double>& mesh, const std::vector<InputSwitch>& switches,
-                                        double duration, double tolerance, double shrink);
+/// A time to put a knot on, with a knot either side at half_width [s].
+struct KnotTarget {
+  double time = 0.0, half_width = 0.0;
+};
+
+/// The targets for `switches` (see the file comment).
+std::vector<KnotTarget> switchTargets(const std::vector<InputSwitch>& switches, double duration, double tolerance,
+                                      double shrink);
+
+/// The targets for `junctions` (see the file comment).
+std::vector<KnotTarget> junctionTargets(const std::vector<ConstraintJunction>& junctions, double shrink);
+
+/// `mesh` (fractions of `duration`) with knots at each target's time s and at s +- its
+/// half width, the knots strictly between those two dropped; a target whose bracket would
+/// not fit inside (0, duration) is left out.
+std::vector<double> meshWithKnotsAt(const std::vector<double>& mesh, const std::vector<KnotTarget>& targets,
+                                    double duration);
 
 /// True when every switch's ramp is at most sqrt(tolerance) * duration wide.
 bool switchesResolved(const std::vector<InputSwitch>& switches, double duration, double tolerance);

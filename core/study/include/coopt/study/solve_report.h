@@ -25,6 +25,7 @@
 #include "coopt/open_loop_verification.h"
 #include "coopt/residual_error.h"
 #include "coopt/solver_stats.h"
+#include "coopt/study/constraint_junctions.h"
 #include "coopt/study/input_switches.h"
 #include "coopt/trajectory.h"
 #include "coopt/trajectory_problem.h"
@@ -79,6 +80,7 @@ struct RefinementPass {
   bool warm_started = false;  ///< started from the pass before (all but the first)
   bool restarted = false;     ///< the warm start failed or left the branch: solved again from the guess
   std::vector<InputSwitch> switches;  ///< bang-bang switches found in this pass's solution
+  std::vector<ConstraintJunction> junctions;  ///< junctions of constrained arcs found in it
 };
 
 struct SolveReport {
