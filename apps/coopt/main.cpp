@@ -144,9 +144,8 @@ int finishSolve(const coopt::study::SolveReport& report, const coopt::SolveArgs&
     return kSolverFailed;
   }
   if (coopt::study::stoppedShort(report, a.refine)) {
-    std::cerr << "coopt: the refinement stopped at its limit (" << report.refinement.size() << " solves, "
-              << report.options.knots - 1 << " intervals) with the largest estimate " << report.residual.max
-              << " above " << a.refine << "; " << a.out << "/solution.json left unchanged\n";
+    std::cerr << "coopt: " << coopt::study::shortfall(report, a.refine) << "; " << a.out
+              << "/solution.json left unchanged\n";
     reportFailure(report, a.out);
     return kSolverFailed;
   }

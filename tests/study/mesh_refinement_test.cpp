@@ -146,6 +146,18 @@ TEST(MeshRefinement, StopsAtItsLimitsAndRefusesABadTolerance) {
   const SolveReport s = refineMesh(setup, r);
   EXPECT_EQ(s.refinement.size(), 2u);
   EXPECT_FALSE(meetsTolerance(s, r.tolerance));
+  EXPECT_TRUE(stoppedShort(s, r.tolerance));
+  EXPECT_NE(shortfall(s, r.tolerance).find("(2 solves, 80 intervals) with the largest estimate"), std::string::npos)
+      << shortfall(s, r.tolerance);
+  // The cart's residual is zero on any mesh: one solve leaves only its switch unresolved.
+  SolveSetup rail{mass_rail::makeProblem(), {}};
+  RefinementOptions once;
+  once.tolerance = 1e-9;
+  once.max_passes = 1;
+  const SolveReport o = refineMesh(rail, once);
+  EXPECT_TRUE(stoppedShort(o, once.tolerance));
+  EXPECT_NE(shortfall(o, once.tolerance).find("the switch of force at t = 0.70"), std::string::npos)
+      << shortfall(o, once.tolerance);
   r.max_passes = 8;
   r.max_intervals = 30;
   EXPECT_LE(refineMesh(setup, r).options.knots - 1, 30);

@@ -36,8 +36,7 @@ std::string NativeResult::failure() const {
       break;
     default:
       if (study::stoppedShort(*report_, refinement_tolerance_))
-        out << "the refinement stopped at its limit (" << r.refinement.size() << " solves, " << r.options.knots - 1
-            << " intervals) with the largest estimate " << r.residual.max << " above " << refinement_tolerance_;
+        out << study::shortfall(r, refinement_tolerance_);
       else if (!r.solver.converged())
         out << "the solver failed (" << statusName(r.solver.status) << "): " << r.solver.message;
       else

@@ -93,6 +93,26 @@ bool stoppedShort(const SolveReport& report, double tolerance) {
   return tolerance > 0.0 && report.solver.converged() && !meetsTolerance(report, tolerance);
 }
 
+std::string shortfall(const SolveReport& report, double tolerance) {
+  char text[256];
+  std::snprintf(text, sizeof text, "the refinement stopped at its limit (%zu solves, %d intervals) with ",
+                report.refinement.size(), report.options.knots - 1);
+  std::string out = text;
+  if (!(report.residual.max <= tolerance)) {
+    std::snprintf(text, sizeof text, "the largest estimate %g above %g", report.residual.max, tolerance);
+    return out + text;
+  }
+  const double duration = report.trajectory.duration(), width = std::sqrt(tolerance) * duration;
+  for (const InputSwitch& w : report.refinement.empty() ? std::vector<InputSwitch>{} : report.refinement.back().switches)
+    if (w.ramp_end - w.ramp_start > width) {
+      std::snprintf(text, sizeof text, "the switch of %s at t = %.6g s still ramping over %g s, above sqrt(%g) t_f = %g s",
+                    report.problem.input_names.at(w.input).c_str(), w.time, w.ramp_end - w.ramp_start, tolerance,
+                    width);
+      return out + text;
+    }
+  return out + "every estimate within the tolerance";
+}
+
 namespace {
 
 std::string numberText(double v) {

@@ -40,6 +40,7 @@
 // verification still decides whether the result is good.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "coopt/collocation_options.h"
@@ -125,5 +126,10 @@ bool meetsTolerance(const SolveReport& report, double tolerance);
 /// A refinement to `tolerance` (0: none asked for) that converged but reached a limit
 /// before every interval met it: a failure for the front ends (exit 1, SolveError).
 bool stoppedShort(const SolveReport& report, double tolerance);
+
+/// What a refinement that stopped short left unmet, for the front ends' message: "the
+/// refinement stopped at its limit (N solves, M intervals) with ..." the largest estimate
+/// above the tolerance, or a switch whose ramp is still wider than sqrt(tolerance) t_f.
+std::string shortfall(const SolveReport& report, double tolerance);
 
 }  // namespace coopt::study
