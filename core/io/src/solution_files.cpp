@@ -160,6 +160,11 @@ json toJson(const SolveReport& s) {
     }
     j["refinement"] = passes;
   }
+  j["start"] = {{"warm", s.start.warm}, {"near_optimum", s.start.near_optimum}, {"fell_back", s.start.fell_back}};
+  if (s.start.fell_back)
+    j["start"].update({{"warm_status", statusName(s.start.warm_status)},
+                       {"warm_iterations", s.start.warm_iterations},
+                       {"warm_wall_time", s.start.warm_wall_time}});
   j["solver"] = {{"iterations", s.solver.iterations},
                  {"objective_evaluations", s.solver.objective_evaluations},
                  {"gradient_evaluations", s.solver.gradient_evaluations},

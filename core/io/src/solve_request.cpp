@@ -73,6 +73,8 @@ study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveReque
   if (!a.init.empty()) s.options.warm_start = readSolutionTrajectory(a.init, s.problem);
   if (!a.init_document.empty())
     s.options.warm_start = parseSolutionTrajectory(a.init_document, "the warm start", s.problem);
+  // A solution file is an optimum, of this problem or a near one (study::WarmStartKind).
+  if (s.options.warm_start) s.options.warm_start_kind = study::WarmStartKind::kNearbyOptimum;
   if (a.refine < 0.0 || !std::isfinite(a.refine))
     throw std::invalid_argument("--refine " + std::to_string(a.refine) + ": the tolerance must be a positive number");
   if (a.refine_max_passes < 1 || a.refine_max_intervals < 1)

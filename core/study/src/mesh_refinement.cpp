@@ -115,29 +115,20 @@ std::string shortfall(const SolveReport& report, double tolerance) {
 
 namespace {
 
-std::string numberText(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
-bool hasRawOption(const IpoptOptions& o, const std::string& name) {
-  return std::any_of(o.raw.begin(), o.raw.end(), [&](const auto& kv) { return kv.first == name; });
-}
-
-// A warm pass solved again from the guess when it failed or left the branch; the lower
-// converged objective is kept.
-SolveReport solvePass(const SolveSetup& pass, const IpoptOptions& cold_ipopt, const RefinementOptions& options,
-                      double previous_objective, RefinementPass& record) {
+// A warm pass solved again from the guess when it left the branch (study::solve itself
+// falls back when it fails); the lower converged objective is kept.
+SolveReport solvePass(const SolveSetup& pass, const RefinementOptions& options, double previous_objective,
+                      RefinementPass& record) {
   SolveReport report = solve(pass);
-  record.wall_time = report.solver.wall_time;
-  if (!record.warm_started) return report;
+  record.wall_time = report.solver.wall_time + report.start.warm_wall_time;
+  record.restarted = report.start.fell_back;
+  if (!record.warm_started || report.start.fell_back) return report;
   const double move = std::abs(report.solver.objective - previous_objective);
   if (report.solver.converged() && move <= options.branch_jump * std::max(std::abs(previous_objective), 1e-12))
     return report;
+  if (report.solver.status == SolverStatus::kInterrupted) return report;
   SolveSetup cold = pass;
   cold.options.warm_start.reset();
-  cold.options.ipopt = cold_ipopt;
   SolveReport again = solve(cold);
   record.restarted = true;
   record.wall_time += again.solver.wall_time;
@@ -157,9 +148,6 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
   CollocationOptions c = collocationOf(setup.problem, setup.options);
   const int knots = meshKnots(c, setup.problem.defaults.knots);  // the first pass: the setup's mesh, uniform if none
   c.knots = c.mesh.empty() ? knots : 0;
-  SolveSetup warm = setup;  // the warm passes' Ipopt settings
-  if (options.warm_mu_init > 0.0 && !hasRawOption(setup.options.ipopt, "mu_init"))
-    warm.options.ipopt.raw.emplace_back("mu_init", numberText(options.warm_mu_init));
   std::vector<RefinementPass> passes;
   SolveReport report;
   SolveSetup pass = setup;
@@ -168,7 +156,7 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
     RefinementPass record;
     record.tolerance = options.tolerance;
     record.warm_started = !passes.empty();
-    report = solvePass(pass, setup.options.ipopt, options, passes.empty() ? 0.0 : passes.back().objective, record);
+    report = solvePass(pass, options, passes.empty() ? 0.0 : passes.back().objective, record);
     record.intervals = report.options.knots - 1;
     record.worst = report.residual.max;
     record.sum = report.residual.sum;
@@ -197,8 +185,9 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
     if (static_cast<int>(next.size()) - 1 > options.max_intervals) break;
     c.mesh = std::move(next);
     c.knots = 0;
-    pass = warm;
+    pass = setup;
     pass.options.warm_start = report.trajectory;  // resampled onto the new mesh
+    pass.options.warm_start_kind = WarmStartKind::kNearbyOptimum;
   }
   report.refinement = std::move(passes);
   return report;

@@ -1,7 +1,10 @@
 #include "coopt/study/solve.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "coopt/collocated_trajectory.h"
 #include "coopt/design_collocation.h"
@@ -83,7 +86,9 @@ CollocationOptions collocationOf(const TrajectoryProblem& problem, const SolveOp
   return options.collocation ? *options.collocation : problem.defaults;
 }
 
-SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options) {
+namespace {
+
+SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& options) {
   DesignCollocation nlp(problem, collocationOf(problem, options));
   if (options.warm_start) nlp.setInitialGuess(*options.warm_start);
   const Eigen::VectorXd z0 = checkStartIsFinite(nlp, problem.name, options.warm_start.has_value());
@@ -116,6 +121,43 @@ SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options)
   // worth reporting, though it is never kept as a result.
   if (r.trajectory.x.allFinite() && r.trajectory.u.allFinite()) verify(problem, nlp, z, options.verification, r);
   return r;
+}
+
+bool setsOption(const IpoptOptions& o, const std::string& name) {
+  return std::any_of(o.raw.begin(), o.raw.end(), [&](const auto& kv) { return kv.first == name; });
+}
+
+std::string numberText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+}  // namespace
+
+SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options) {
+  if (!options.warm_start || options.warm_start_kind != WarmStartKind::kNearbyOptimum) {
+    SolveReport r = solveOnce(problem, options);
+    r.start.warm = options.warm_start.has_value();
+    return r;
+  }
+  SolveOptions near = options;
+  if (options.warm_mu_init > 0.0 && !setsOption(options.ipopt, "mu_init"))
+    near.ipopt.raw.emplace_back("mu_init", numberText(options.warm_mu_init));
+  SolveReport r = solveOnce(problem, near);
+  r.start.warm = r.start.near_optimum = true;
+  // Bad options fail the same way from any start, and a stop request is the caller's.
+  if (r.solver.converged() || r.solver.status == SolverStatus::kInvalidOption ||
+      r.solver.status == SolverStatus::kInterrupted)
+    return r;
+  SolveOptions cold = options;
+  cold.warm_start.reset();
+  SolveReport again = solveOnce(problem, cold);
+  again.start.fell_back = true;
+  again.start.warm_status = r.solver.status;
+  again.start.warm_iterations = r.solver.iterations;
+  again.start.warm_wall_time = r.solver.wall_time;
+  return again;
 }
 
 }  // namespace coopt::study

@@ -5,7 +5,10 @@ namespace coopt::study {
 SolveSetup pointSetup(const SolveSetup& study, const StudyPoint& point, const Trajectory* warm_start) {
   SolveSetup s = study;
   apply(point.edits, s);
-  if (warm_start) s.options.warm_start = *warm_start;
+  if (warm_start) {  // a neighbouring point's optimum
+    s.options.warm_start = *warm_start;
+    s.options.warm_start_kind = WarmStartKind::kNearbyOptimum;
+  }
   return s;
 }
 

@@ -26,11 +26,13 @@
 // (the kink it leaves in the input raises the estimate there), so these knots only help;
 // no pass is added for them.
 //
-// Warm passes start Ipopt's barrier at warm_mu_init, not at its default 0.1 which would
-// first push the point off every active bound and can land it on another local optimum
-// (the bat's 276.6 ms beside 265.8). A warm pass that fails, or whose objective moves by
-// more than branch_jump relative, is solved again from the problem's guess, and the lower
-// converged objective kept (the mesh ladder's rule, coopt/study/mesh_ladder.h).
+// Warm passes start from the pass before as a nearby optimum (WarmStartKind::
+// kNearbyOptimum, coopt/study/solve.h): Ipopt's barrier starts at 1e-7, not at its default
+// 0.1, which would first push the point off every active bound and can land it on another
+// local optimum (the bat's 276.6 ms beside 265.8). A warm pass that fails, or whose
+// objective moves by more than branch_jump relative, is solved again from the problem's
+// guess, and the lower converged objective kept (the mesh ladder's rule, coopt/study/
+// mesh_ladder.h).
 //
 // It stops when every interval meets the tolerance and every switch is resolved, the
 // solver fails, or a limit is reached.
@@ -60,9 +62,6 @@ struct RefinementOptions {
   int max_intervals = 1000;
   /// An interval is split into at most this many per pass.
   int max_split = 4;
-  /// Ipopt's initial barrier parameter on warm passes (mu_init; 0: Ipopt's own). An
-  /// mu_init among the setup's raw Ipopt options wins.
-  double warm_mu_init = 1e-7;
   /// A warm pass whose objective moves by more than this, relative, is solved again cold.
   double branch_jump = 0.01;
   /// Put knots at bang-bang switches (see the file comment).

@@ -21,6 +21,8 @@
 //     caller requests it: r.solver.status is kInterrupted and r keeps the last iterate, as
 //     for any failure. The caller owns signals; this library installs no handler.
 //  4. It writes nothing and prints nothing; coopt/io/solution_files.h writes the report.
+//  5. A warm start from an earlier optimum should say so (WarmStartKind::kNearbyOptimum);
+//     left a guess, Ipopt treats it as one.
 #pragma once
 
 #include <optional>
@@ -36,6 +38,15 @@
 
 namespace coopt::study {
 
+/// What a warm start is. A guess (a random start, a rough path) starts Ipopt as any guess
+/// does, its barrier parameter at 0.1, which first pushes the point off every bound it rides.
+/// The optimum of a nearby problem or mesh (a sweep's neighbour, a coarser mesh's answer,
+/// --init) starts it at SolveOptions::warm_mu_init instead: the bat on 161 knots from its
+/// 81-knot optimum converges in 15 iterations to 265.78 ms, where 0.1 takes 58 to another
+/// optimum, 302.7 ms. A nearby start that fails is solved again from the problem's own guess
+/// with the options as given (SolveReport::start says so).
+enum class WarmStartKind { kGuess, kNearbyOptimum };
+
 struct SolveOptions {
   /// How to transcribe; a field left at its default takes the problem's (see resolved()).
   std::optional<CollocationOptions> collocation;
@@ -45,6 +56,10 @@ struct SolveOptions {
   VerificationOptions verification;
   /// Start here (resampled onto the mesh) instead of the problem's guess.
   std::optional<Trajectory> warm_start;
+  /// What warm_start is (see WarmStartKind).
+  WarmStartKind warm_start_kind = WarmStartKind::kGuess;
+  /// Ipopt's mu_init from a nearby optimum (an mu_init among ipopt.raw wins).
+  double warm_mu_init = 1e-7;
   /// Check every derivative of the NLP against finite differences where the solve starts and
   /// where it ends (coopt/derivative_check.h; seconds at the bat's 81 knots).
   bool check_derivatives = false;

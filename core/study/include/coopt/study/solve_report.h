@@ -83,10 +83,23 @@ struct RefinementPass {
   std::vector<ConstraintJunction> junctions;  ///< junctions of constrained arcs found in it
 };
 
+/// How a solve started (SolveOptions::warm_start, coopt/study/solve.h).
+struct StartRecord {
+  bool warm = false;          ///< from the given warm start (else the problem's guess)
+  bool near_optimum = false;  ///< as a nearby optimum: Ipopt's barrier started small
+  /// The nearby start failed and this is the solve again from the problem's guess; the
+  /// failed attempt's status, iterations and seconds follow.
+  bool fell_back = false;
+  SolverStatus warm_status = SolverStatus::kNotSolved;
+  int warm_iterations = 0;
+  double warm_wall_time = 0.0;
+};
+
 struct SolveReport {
   ProblemIdentity problem;
   CollocationOptions options;  ///< as solved (knots resolved)
   SolverStats solver;
+  StartRecord start;
   Trajectory trajectory;         ///< SI; t from 0; a row per node; empty if the solver stopped before iterating
   Eigen::VectorXd param_spread;  ///< max - min of each alpha copy over the knots (augmented formulation)
   /// What each design bound and model constant is worth at the optimum
