@@ -1,0 +1,85 @@
+// Warm starts (coopt/study/solve.h, WarmStartKind): from a nearby optimum the barrier starts
+// small and stays on its branch, checked against an independent cold solve; a failed warm
+// start falls back to the problem's guess and says so; a guess is left a guess.
+#include "coopt/study/solve.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "bat_perch/bat_perch.h"
+#include "mass_rail/mass_rail.h"
+
+namespace coopt::study {
+namespace {
+
+SolveOptions withKnots(const TrajectoryProblem& p, int knots) {
+  SolveOptions o;
+  CollocationOptions c = p.defaults;
+  c.knots = knots;
+  o.collocation = c;
+  return o;
+}
+
+// Issue 21's figure: 161 knots from the 81-knot optimum in at most 20 iterations (Ipopt's
+// default barrier took 58, to the 302.7 ms optimum), to the optimum the problem's own guess
+// reaches on 161 knots.
+TEST(WarmStart, TheBatOn161KnotsFromIts81KnotOptimumTakesAHandfulOfIterations) {
+  const TrajectoryProblem p = bat_perch::makeProblem();
+  const SolveReport coarse = solve(p, withKnots(p, 81));
+  ASSERT_TRUE(coarse.good());
+  SolveOptions warm = withKnots(p, 161);
+  warm.warm_start = coarse.trajectory;
+  warm.warm_start_kind = WarmStartKind::kNearbyOptimum;
+  const SolveReport fine = solve(p, warm);
+  ASSERT_TRUE(fine.good()) << fine.solver.message;
+  EXPECT_TRUE(fine.start.warm);
+  EXPECT_TRUE(fine.start.near_optimum);
+  EXPECT_FALSE(fine.start.fell_back);
+  EXPECT_LE(fine.solver.iterations, 20);
+  const SolveReport cold = solve(p, withKnots(p, 161));
+  ASSERT_TRUE(cold.good());
+  EXPECT_FALSE(cold.start.warm);
+  EXPECT_GT(cold.solver.iterations, fine.solver.iterations);
+  EXPECT_NEAR(fine.solver.objective / cold.solver.objective, 1.0, 1e-5);
+}
+
+// Three iterations are too few from anywhere: the warm solve fails, the fallback from the
+// problem's guess runs (and fails too), and the report says both.
+TEST(WarmStart, AFailedWarmStartIsSolvedAgainFromTheGuessAndSaysSo) {
+  const TrajectoryProblem p = mass_rail::makeProblem();
+  const SolveReport first = solve(p, SolveOptions{});
+  ASSERT_TRUE(first.good());
+  SolveOptions o;
+  o.warm_start = first.trajectory;
+  o.warm_start_kind = WarmStartKind::kNearbyOptimum;
+  o.ipopt.max_iterations = 1;
+  const SolveReport r = solve(p, o);
+  EXPECT_TRUE(r.start.fell_back);
+  EXPECT_FALSE(r.start.warm);  // the report is the fallback's
+  EXPECT_EQ(r.start.warm_status, SolverStatus::kMaximumIterationsExceeded);
+  EXPECT_EQ(r.start.warm_iterations, 1);
+  EXPECT_EQ(r.solver.status, SolverStatus::kMaximumIterationsExceeded);
+  // Converged warm starts keep their own report.
+  o.ipopt.max_iterations = 3000;
+  const SolveReport again = solve(p, o);
+  EXPECT_TRUE(again.good());
+  EXPECT_FALSE(again.start.fell_back);
+  EXPECT_NEAR(again.solver.objective, first.solver.objective, 1e-8);
+}
+
+// A guess (multistart's random starts) keeps Ipopt's own barrier: the same iterations as
+// with mu_init = 0.1 given outright, and no near-optimum mark.
+TEST(WarmStart, AGuessIsStartedAsAnyGuess) {
+  const TrajectoryProblem p = mass_rail::makeProblem();
+  SolveOptions o;
+  o.warm_start = p.initial_guess(p.defaults.knots);
+  const SolveReport r = solve(p, o);
+  EXPECT_TRUE(r.start.warm);
+  EXPECT_FALSE(r.start.near_optimum);
+  o.ipopt.raw.emplace_back("mu_init", "0.1");
+  EXPECT_EQ(solve(p, o).solver.iterations, r.solver.iterations);
+}
+
+}  // namespace
+}  // namespace coopt::study
