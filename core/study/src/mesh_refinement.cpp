@@ -66,7 +66,10 @@ std::vector<double> meshWithKnotsAt(const std::vector<double>& mesh, const std::
   for (const KnotTarget& target : targets) {
     const double s = target.time / duration, d = target.half_width / duration;
     if (!(d > 0.0 && s - d > 0.0 && s + d < 1.0)) continue;  // too near an end to bracket
-    next.erase(std::remove_if(next.begin(), next.end(), [&](double k) { return k > s - d && k < s + d; }),
+    // Knots within 1.5 d go too: an earlier bracket of the same width a little off would
+    // leave slivers beside the new one.
+    next.erase(std::remove_if(next.begin(), next.end(),
+                              [&](double k) { return k > s - 1.5 * d && k < s + 1.5 * d && k > 0.0 && k < 1.0; }),
                next.end());
     for (const double k : {s - d, s, s + d})
       if (std::none_of(next.begin(), next.end(), [&](double m) { return std::abs(m - k) < 1e-3 * d; }))

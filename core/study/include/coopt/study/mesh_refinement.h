@@ -102,7 +102,7 @@ std::vector<KnotTarget> switchTargets(const std::vector<InputSwitch>& switches, 
 std::vector<KnotTarget> junctionTargets(const std::vector<ConstraintJunction>& junctions, double shrink);
 
 /// `mesh` (fractions of `duration`) with knots at each target's time s and at s +- its
-/// half width, the knots strictly between those two dropped; a target whose bracket would
+/// half width d, the knots strictly within 1.5 d of s dropped; a target whose bracket would
 /// not fit inside (0, duration) is left out.
 std::vector<double> meshWithKnotsAt(const std::vector<double>& mesh, const std::vector<KnotTarget>& targets,
                                     double duration);
