@@ -67,6 +67,7 @@ class Result:
         self.collocation = d.get("collocation", {})
         self.failure = d.get("failure")
         self.refinement = d.get("refinement", [])
+        self.start = d.get("start", {})
 
     @property
     def iterations(self):
