@@ -10,6 +10,7 @@
 
 #include "brachistochrone/brachistochrone.h"
 #include "brachistochrone_floor/brachistochrone_floor.h"
+#include "goddard_rocket/goddard_rocket.h"
 #include "mass_rail/mass_rail.h"
 
 namespace coopt::study {
@@ -117,6 +118,30 @@ TEST(MeshRefinement, PutsAKnotWhereThePathConstraintBecomesActive) {
   for (const double k : s.options.mesh) nearest = std::min(nearest, std::abs(k * s.trajectory.duration() - t_j));
   EXPECT_LT(nearest, 1e-3);
   EXPECT_NEAR(s.solver.objective, bf::optimalTime(bf::kFloorDepth), 1e-7 * s.solver.objective);
+}
+
+// After burn-out the rocket's mass hovers within 1e-4 of its bound for 0.1 s before the
+// interior point settles on it. The junction's knots bracket it within its own interval;
+// bracketed by that whole stretch instead, a pass dropped 14 knots around it and the
+// estimate swung between 2e-5 and 1.5e-4 for 8 passes. Now each pass adds intervals, and
+// the optimum agrees with the default uniform mesh's to 1e-5.
+TEST(MeshRefinement, AJunctionIsBracketedWithinItsInterval) {
+  SolveSetup setup{goddard_rocket::makeProblem(), {}};
+  RefinementOptions r;
+  r.tolerance = 1e-6;
+  const SolveReport s = refineMesh(setup, r);
+  ASSERT_TRUE(s.good()) << s.solver.message;
+  EXPECT_TRUE(meetsTolerance(s, r.tolerance));
+  EXPECT_LE(s.refinement.size(), 4u);
+  for (size_t k = 1; k < s.refinement.size(); ++k) EXPECT_GT(s.refinement[k].intervals, s.refinement[k - 1].intervals);
+  const SolveReport uniform = solve(setup);
+  ASSERT_TRUE(uniform.good());
+  EXPECT_NEAR(s.solver.objective / uniform.solver.objective, 1.0, 1e-5);
+  ASSERT_FALSE(s.refinement.front().junctions.empty());
+  const ConstraintJunction& j = s.refinement.front().junctions.front();
+  EXPECT_LE(j.bracket_start, j.time);
+  EXPECT_LE(j.time, j.bracket_end);
+  EXPECT_LT(j.bracket_end - j.bracket_start, 0.01 * s.trajectory.duration());
 }
 
 TEST(MeshRefinement, MeetsTheToleranceAndTheClosedForm) {

@@ -33,6 +33,14 @@ double tangentialMeeting(double ta, double ga, double tb, double gb, double t_on
   return std::clamp(t, std::min(tb, t_on), std::max(tb, t_on));
 }
 
+// The junction at t, bracketed by the knots of the interval that holds it. (Not by the
+// knots clearly off and first on: an interior point can hover within 1e-4 of a bound for
+// many intervals, as the Goddard rocket's mass after burn-out, 0.07 to 0.18 s.)
+ConstraintJunction junctionAt(const CollocatedTrajectory& c, const std::string& what, bool entering, double t) {
+  const int i = c.intervalAt(t);
+  return {what, entering, t, c.knotTime(i), c.knotTime(i + 1)};
+}
+
 void addJunctions(const CollocatedTrajectory& c, const std::string& what, const Quantity& q, const BoundGap& gap,
                   const JunctionDetection& detection, std::vector<ConstraintJunction>& found) {
   const int n = c.numIntervals();
@@ -53,13 +61,13 @@ void addJunctions(const CollocatedTrajectory& c, const std::string& what, const 
       while (b >= 0 && !off(b)) --b;
       if (b >= 1 && off(b - 1)) {
         const double t = tangentialMeeting(c.knotTime(b - 1), g[b - 1], c.knotTime(b), g[b], c.knotTime(k));
-        found.push_back({what, true, t, c.knotTime(b), c.knotTime(k)});
+        found.push_back(junctionAt(c, what, true, t));
       }
       int a = end + 1;
       while (a <= n && !off(a)) ++a;
       if (a + 1 <= n && off(a + 1)) {
         const double t = tangentialMeeting(c.knotTime(a + 1), g[a + 1], c.knotTime(a), g[a], c.knotTime(end));
-        found.push_back({what, false, t, c.knotTime(end), c.knotTime(a)});
+        found.push_back(junctionAt(c, what, false, t));
       }
     }
     k = end + 1;

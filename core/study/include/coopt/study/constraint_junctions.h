@@ -32,7 +32,7 @@ struct ConstraintJunction {
   std::string what;       ///< "state NAME" or "path NAME[k]"
   bool entering = false;  ///< the arc begins here (else ends)
   double time = 0.0;      ///< the estimate [s]
-  double bracket_start = 0.0, bracket_end = 0.0;  ///< the knot clearly off and the arc's end knot [s]
+  double bracket_start = 0.0, bracket_end = 0.0;  ///< the knots of the interval that holds it [s]
 };
 
 struct JunctionDetection {
