@@ -6,7 +6,7 @@ target_link_libraries(coopt_benchmarks
 
 # Accuracy versus step count (benchmarks/README.md), on coopt::study's mesh ladder.
 add_executable(coopt_convergence convergence_benchmark.cpp)
-target_link_libraries(coopt_convergence PRIVATE coopt::study coopt::problems CLI11::CLI11 coopt_warnings)
+target_link_libraries(coopt_convergence PRIVATE coopt::io coopt::study coopt::problems CLI11::CLI11 coopt_warnings)
 
 # Whole solves, repeated: iterations, medians, our share of the time, growth with K.
 add_executable(coopt_solve_benchmark solve_benchmark.cpp)
@@ -14,4 +14,4 @@ target_link_libraries(coopt_solve_benchmark PRIVATE coopt::ipopt coopt::problems
 
 # Mesh refinement against uniform meshes: time and nodes to a re-simulation error.
 add_executable(coopt_time_to_accuracy time_to_accuracy_benchmark.cpp)
-target_link_libraries(coopt_time_to_accuracy PRIVATE coopt::study coopt::problems CLI11::CLI11 coopt_warnings)
+target_link_libraries(coopt_time_to_accuracy PRIVATE coopt::io coopt::study coopt::problems CLI11::CLI11 coopt_warnings)

@@ -6,15 +6,15 @@
 //   coopt_convergence [--problems P...] [--transcriptions T...] [--intervals N...] [--out DIR] [--tol X]
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "coopt/io/atomic_file.h"
 #include "coopt/study/mesh_ladder.h"
 #include "coopt/ipopt_solver.h"
 #include "builtin_problems.h"
@@ -104,16 +104,6 @@ std::string csvRows(const std::string& problem, const Column& c, const Reference
   return rows;
 }
 
-bool writeFile(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f << text;
-    if (!f.flush()) return false;
-  }
-  return std::rename(tmp.c_str(), path.c_str()) == 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -187,10 +177,11 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !writeFile(out + "/convergence.csv", csv) || !writeFile(out + "/orders.csv", orders)) {
-    std::cerr << "coopt_convergence: cannot write into " << out << (ec ? ": " + ec.message() : "") << "\n";
+  try {  // each file whole or not at all (coopt/io/atomic_file.h)
+    coopt::io::writeFileAtomically(out + "/convergence.csv", csv);
+    coopt::io::writeFileAtomically(out + "/orders.csv", orders);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "coopt_convergence: " << e.what() << "\n";
     return 1;
   }
   std::cout << "wrote " << out << "/convergence.csv and " << out << "/orders.csv\n";

@@ -15,16 +15,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "builtin_problems.h"
+#include "coopt/io/atomic_file.h"
 #include "coopt/study/mesh_ladder.h"
 #include "coopt/study/mesh_refinement.h"
 #include "coopt/study/solve.h"
@@ -95,16 +95,6 @@ Outcome refinedOutcome(const coopt::TrajectoryProblem& problem, double target, c
   return o;
 }
 
-bool writeFile(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f << text;
-    if (!f.flush()) return false;
-  }
-  return std::rename(tmp.c_str(), path.c_str()) == 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -157,10 +147,10 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !writeFile(out + "/time_to_accuracy.csv", csv)) {
-    std::cerr << "coopt_time_to_accuracy: cannot write into " << out << (ec ? ": " + ec.message() : "") << "\n";
+  try {  // whole or not at all (coopt/io/atomic_file.h)
+    coopt::io::writeFileAtomically(out + "/time_to_accuracy.csv", csv);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "coopt_time_to_accuracy: " << e.what() << "\n";
     return 1;
   }
   std::cout << "wrote " << out << "/time_to_accuracy.csv\n";
