@@ -13,6 +13,7 @@ option(COOPT_BUILD_FUZZERS "Build the libFuzzer targets (clang; tests/fuzz/CMake
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(Boost REQUIRED)
+find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)

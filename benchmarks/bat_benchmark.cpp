@@ -139,12 +139,31 @@ void BM_NlpConstraints(benchmark::State& state, coopt::ParamFormulation formulat
 BENCHMARK_CAPTURE(BM_NlpConstraints, shared, coopt::ParamFormulation::kShared);
 BENCHMARK_CAPTURE(BM_NlpConstraints, augmented, coopt::ParamFormulation::kAugmented);
 
+// The objective's gradient at a new point each iteration: for the bat's minimum time, a
+// constant the NLP keeps after the first call.
+void BM_NlpObjectiveGradient(benchmark::State& state) {
+  const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
+  coopt::DesignCollocation nlp(problem, optionsFor(coopt::ParamFormulation::kShared));
+  const std::array<Eigen::VectorXd, 2> z = twoPoints(problem, nlp);
+  std::vector<double> grad(nlp.numVariables());
+  bool ok = true;
+  long iteration = 0;
+  for (auto _ : state) {
+    ok = nlp.objectiveGradient(z[iteration++ & 1].data(), grad.data()) && ok;
+    benchmark::DoNotOptimize(grad.data());
+    benchmark::ClobberMemory();
+  }
+  if (!ok) state.SkipWithError("objectiveGradient returned false");
+}
+BENCHMARK(BM_NlpObjectiveGradient);
+
 // G(z) and its Jacobian values at a new point each iteration, in the order a solver asks
 // for them: the constraints evaluate the knots' values, the Jacobian then re-evaluates them
 // with Jets at the same z.
 void BM_NlpConstraintsAndJacobian(benchmark::State& state, coopt::ParamFormulation formulation) {
   const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
   coopt::DesignCollocation nlp(problem, optionsFor(formulation));
+  nlp.setThreads(static_cast<int>(state.range(0)));
   const std::array<Eigen::VectorXd, 2> z = twoPoints(problem, nlp);
   std::vector<double> g(nlp.numConstraints());
   std::vector<double> jac(nlp.jacobianRows().size());
@@ -167,15 +186,16 @@ void BM_NlpConstraintsAndJacobian(benchmark::State& state, coopt::ParamFormulati
                     : 0.0;
   state.counters["nonzeros"] = static_cast<double>(jac.size());
 }
-BENCHMARK_CAPTURE(BM_NlpConstraintsAndJacobian, shared, coopt::ParamFormulation::kShared);
-BENCHMARK_CAPTURE(BM_NlpConstraintsAndJacobian, augmented, coopt::ParamFormulation::kAugmented);
+BENCHMARK_CAPTURE(BM_NlpConstraintsAndJacobian, shared, coopt::ParamFormulation::kShared)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_NlpConstraintsAndJacobian, augmented, coopt::ParamFormulation::kAugmented)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime();
 
 // The Hessian of the Lagrangian at a new point each iteration, with every multiplier
 // non-zero: the node Jacobians it needs, 80 midpoint Jacobians and Hessians, 81 knot
-// Hessians, and the chain rule of each interval.
+// Hessians, and the chain rule of each interval; on 1 and 2 threads (wall time).
 void BM_NlpHessian(benchmark::State& state, coopt::ParamFormulation formulation) {
   const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
   coopt::DesignCollocation nlp(problem, optionsFor(formulation));
+  nlp.setThreads(static_cast<int>(state.range(0)));
   const std::array<Eigen::VectorXd, 2> z = twoPoints(problem, nlp);
   const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(nlp.numConstraints(), -1.0, 1.0);
   std::vector<double> hess(nlp.hessianRows().size());
@@ -189,7 +209,7 @@ void BM_NlpHessian(benchmark::State& state, coopt::ParamFormulation formulation)
   if (!ok) state.SkipWithError("hessianValues returned false");
   state.counters["nonzeros"] = static_cast<double>(hess.size());
 }
-BENCHMARK_CAPTURE(BM_NlpHessian, shared, coopt::ParamFormulation::kShared);
-BENCHMARK_CAPTURE(BM_NlpHessian, augmented, coopt::ParamFormulation::kAugmented);
+BENCHMARK_CAPTURE(BM_NlpHessian, shared, coopt::ParamFormulation::kShared)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_NlpHessian, augmented, coopt::ParamFormulation::kAugmented)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime();
 
 }  // namespace

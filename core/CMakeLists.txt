@@ -30,11 +30,12 @@ coopt_add_library(coopt_core core SOURCES
   src/term_rows.cpp
   src/trajectory.cpp
   src/trajectory_problem.cpp
-  src/typical_magnitude.cpp)
+  src/typical_magnitude.cpp
+  src/worker_pool.cpp)
 # version.h is generated into the build tree, and installed beside the headers.
 target_include_directories(coopt_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_link_libraries(coopt_core
   PUBLIC Eigen3::Eigen Ceres::ceres
-  PRIVATE Boost::headers ${CMAKE_DL_LIBS})
+  PRIVATE Boost::headers Threads::Threads ${CMAKE_DL_LIBS})
 
 install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/coopt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

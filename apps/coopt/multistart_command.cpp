@@ -1,5 +1,6 @@
 #include "multistart_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 
 #include "coopt/io/start_executors.h"
 #include "coopt/study/multistart.h"
+#include "coopt/worker_pool.h"
 #include "exit_code.h"
 #include "job_hint.h"
 #include "multistart_report.h"
@@ -36,6 +38,7 @@ io::JobOfStart startJobs(const SolveArgs& args) {
     const std::string seed = std::to_string(plan.seed), dir = startDirectory(out, plan.index);
     io::Job job{{"solve"}, dir};
     for (const std::string& s : solveArguments(portable)) job.args.push_back(s);
+    if (portable.threads > 0) job.args.insert(job.args.end(), {"--threads", std::to_string(portable.threads)});
     for (const std::string& s : {std::string("--random-guess"), seed, std::string("--label"), std::string("study=multistart"),
                                  std::string("--label"), "start=" + std::to_string(plan.index), std::string("--label"),
                                  "seed=" + seed, std::string("--out"), dir})
@@ -116,7 +119,10 @@ int runMultistart(const ProblemRegistry& registry, SolveArgs args, const Multist
   if (m.resume)
     out << "resume        " << plans.size() - to_run.size() << " of " << plans.size() << " starts already finished\n";
   const auto began = std::chrono::steady_clock::now();
-  io::ProcessExecutor children(program, startJobs(args), m.jobs, args.stop);
+  // J starts at a time share the cores: each evaluates on its share of them, unless told.
+  SolveArgs child = args;
+  if (child.threads == 0) child.threads = std::max(1, WorkerPool::hardwareThreads() / std::max(1, m.jobs));
+  io::ProcessExecutor children(program, startJobs(child), m.jobs, args.stop);
   // The report below clusters the outcomes it reads (as coopt merge does), so the starts are
   // run here without study::multistart's own clustering.
   std::vector<size_t> position(plans.size());  // of each start in to_run

@@ -52,6 +52,9 @@ void addSolveOptions(CLI::App& c, SolveArgs& a) {
   c.add_option("--print-level", a.ipopt.print_level, "Ipopt print_level 0..12")->capture_default_str();
   c.add_flag("--check-derivatives", a.check_derivatives,
              "check every derivative of the NLP against finite differences where the solve starts and ends");
+  c.add_option("--threads", a.threads, "threads that evaluate the Jacobian and Hessian (0: the hardware's; same results for any)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   c.add_option("--ipopt", a.raw, "any Ipopt option, NAME=VALUE (repeatable)")
       ->allow_extra_args(false);  // one NAME=VALUE per --ipopt, so it never eats the problem name
 }

@@ -98,9 +98,32 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const Col
   hess_block_.assign(numIntervals(), Eigen::MatrixXd::Zero(defect_->jacobianCols(), defect_->jacobianCols()));
   node_weight_.assign(nodes_, Eigen::VectorXd::Zero(nx_));
   node_cost_weight_.assign(nodes_, 0.0);
-  node_hessian_.setZero(plant_->jacobianCols(), plant_->jacobianCols());
-  cost_hessian_.setZero(stride(), stride());
+  slot_weight_.assign(numIntervals() * s_, Eigen::VectorXd::Zero(nx_));
+  slot_cost_weight_.assign(numIntervals() * s_, 0.0);
   final_hessian_.setZero(nx_, nx_);
+  if (problem_.running_cost) {
+    const DerivativePattern cost = problem_.running_cost->pattern();
+    cost_curved_ = cost.hessian.any();
+    cost_constant_ = !cost_curved_ && !cost.jacobian.any();
+  }
+  setThreads(1);
+}
+
+DesignCollocation::Worker DesignCollocation::makeWorker() const {
+  Worker w;
+  w.defect = makeIntervalDefect(options_.transcription, *plant_, options_.bound_midpoints,
+                                midpointConstraints(original_, options_));
+  w.interval_jacobian.setZero(defect_->rows(), defect_->jacobianCols());
+  w.interval_defect.setZero(defect_->rows());
+  w.node_hessian.setZero(plant_->jacobianCols(), plant_->jacobianCols());
+  w.cost_hessian.setZero(stride(), stride());
+  return w;
+}
+
+void DesignCollocation::setThreads(int threads) {
+  pool_ = std::make_unique<WorkerPool>(threads);
+  workers_.clear();
+  for (int k = 0; k < pool_->size(); ++k) workers_.push_back(makeWorker());
 }
 
 double DesignCollocation::stepFactor(int interval) const { return num_steps_ > 1 ? 1.0 : step_scale_[interval]; }
@@ -188,21 +211,31 @@ bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
   if (same && (cached_jacobians_ || (cached_values_ && !with_jacobian))) return nodes_finite_;
   cached_z_.assign(z, z + num_vars_);
   const double* p = params(z);
-  bool finite = true;
-  for (int n = 0; n < nodes_; ++n) {
+  const auto evaluate = [&](int n) {
     const double* x = z + nodeOffset(n);
     const double* u = x + nx_;
+    bool finite = true;
     if (with_jacobian) {
       plant_->dynamicsJacobian(x, u, p, node_[n].f.data(), node_[n].jacobian);
-      ++node_jacobian_evals_;
-      finite = finite && node_[n].jacobian.allFinite();
+      finite = node_[n].jacobian.allFinite();
     } else {
       plant_->dynamics(x, u, p, node_[n].f.data());
     }
-    finite = finite && node_[n].f.allFinite();
     if (problem_.running_cost)
       node_cost_[n] = with_jacobian ? problem_.running_cost->gradient(x, u, node_cost_grad_[n])
                                     : problem_.running_cost->value(x, u);
+    return finite && node_[n].f.allFinite();
+  };
+  bool finite = true;
+  if (with_jacobian) {  // the Jacobians are worth sharing out; the values alone are not
+    std::vector<char> ok(nodes_, 1);
+    pool_->run(nodes_, [&](int begin, int end, int) {
+      for (int n = begin; n < end; ++n) ok[n] = evaluate(n);
+    });
+    finite = std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+    node_jacobian_evals_ += nodes_;
+  } else {
+    for (int n = 0; n < nodes_; ++n) finite = evaluate(n) && finite;
   }
   cached_values_ = true;
   cached_jacobians_ = with_jacobian;
@@ -240,11 +273,11 @@ bool DesignCollocation::objective(const double* z, double& value) {
 }
 
 bool DesignCollocation::objectiveGradient(const double* z, double* gradient) {
-  // The Hermite midpoint depends on the knot Jacobians; the others need only l's gradient.
-  if (!updateNodes(z, true)) return false;
   Eigen::Map<Eigen::VectorXd> grad(gradient, num_vars_);
-  grad.setZero();
-  if (problem_.running_cost) {
+  if (problem_.running_cost && !cost_gradient_.size()) {
+    // The Hermite midpoint depends on the knot Jacobians; the others need only l's gradient.
+    if (!updateNodes(z, true)) return false;
+    grad.setZero();
     const int w = s_ * stride();
     for (int i = 0; i < numIntervals(); ++i) {
       intervalCost(z, i, &interval_cost_row_);
@@ -252,6 +285,13 @@ bool DesignCollocation::objectiveGradient(const double* z, double* gradient) {
       grad.segment(paramOffset(), np_) += interval_cost_row_.segment(w, np_).transpose();
       grad(stepColumn(i)) += stepFactor(i) * interval_cost_row_(w + np_);  // h_i = c_i h
     }
+    // A constant l (minimum time) integrates to a cost linear in the steps: its gradient,
+    // the same everywhere, is kept.
+    if (cost_constant_ && grad.allFinite()) cost_gradient_ = grad;
+  } else if (problem_.running_cost) {
+    grad = cost_gradient_;
+  } else {
+    grad.setZero();
   }
   if (problem_.final_cost) {
     problem_.final_cost->gradient(z + knotOffset(knots_ - 1), final_grad_);
@@ -282,15 +322,22 @@ bool DesignCollocation::constraints(const double* z, double* values) {
 bool DesignCollocation::jacobianValues(const double* z, double* values) {
   if (!updateNodes(z, true)) return false;
   const double* p = params(z);
-  double* out = values;
-  for (int i = 0; i < numIntervals(); ++i) {
-    const int first = firstNode(i);
-    if (!defect_->evaluate(z + nodeOffset(first), p, step(z, i), &node_[first], interval_defect_,
-                           &interval_jacobian_))
-      return false;
-    interval_jacobian_.rightCols<1>() *= stepFactor(i);  // d/dh of h_i = c_i h
-    for (const auto& [r, c] : interval_jacobian_entries_) *out++ = interval_jacobian_(r, c);
-  }
+  const int per_interval = static_cast<int>(interval_jacobian_entries_.size());
+  std::vector<char> ok(numIntervals(), 1);
+  pool_->run(numIntervals(), [&](int begin, int end, int k) {
+    Worker& worker = workers_[k];
+    for (int i = begin; i < end; ++i) {
+      const int first = firstNode(i);
+      ok[i] = worker.defect->evaluate(z + nodeOffset(first), p, step(z, i), &node_[first], worker.interval_defect,
+                                      &worker.interval_jacobian);
+      if (!ok[i]) return;
+      worker.interval_jacobian.rightCols<1>() *= stepFactor(i);  // d/dh of h_i = c_i h
+      double* out = values + static_cast<long>(i) * per_interval;
+      for (const auto& [r, c] : interval_jacobian_entries_) *out++ = worker.interval_jacobian(r, c);
+    }
+  });
+  if (!std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) return false;
+  double* out = values + static_cast<long>(numIntervals()) * per_interval;
   for (const LinearKnotConstraint* bc : {&problem_.initial, &problem_.final})
     for (int r = 0; r < bc->rows(); ++r)
       for (int c = 0; c < nx_; ++c)
@@ -300,62 +347,99 @@ bool DesignCollocation::jacobianValues(const double* z, double* values) {
   return terms_->jacobian(z, out);
 }
 
-void DesignCollocation::addTrapezoidCostHessian(int i, double sigma, double h,
-                                                Eigen::Ref<Eigen::MatrixXd> block) {
+void DesignCollocation::addTrapezoidCostHessian(int i, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block,
+                                                double* cost_weights) {
   // sigma h/2 (l_first + l_last) (3.10): l's Hessian at both knots, h times their gradients.
   const int first = firstNode(i), last = first + s_ - 1, ch = defect_->jacobianCols() - 1;
-  for (const auto& [node, col] : {std::pair{first, 0}, std::pair{last, (s_ - 1) * stride()}}) {
-    node_cost_weight_[node] += 0.5 * sigma * h;
+  for (const auto& [node, slot] : {std::pair{first, 0}, std::pair{last, s_ - 1}}) {
+    const int col = slot * stride();
+    cost_weights[slot] += 0.5 * sigma * h;
     block.row(ch).segment(col, stride()) += (0.5 * sigma) * node_cost_grad_[node].transpose();
     block.col(ch).segment(col, stride()) += (0.5 * sigma) * node_cost_grad_[node];
   }
 }
 
-void DesignCollocation::addNodeHessian(const double* z, int n) {
+bool DesignCollocation::addIntervalHessian(const double* z, int i, double sigma, const double* lambda,
+                                            Worker& worker) {
+  const int first = firstNode(i);
+  const double h = step(z, i);
+  Eigen::MatrixXd& block = hess_block_[i];
+  block.setZero();
+  Eigen::VectorXd* weights = &slot_weight_[i * s_];
+  double* cost_weights = &slot_cost_weight_[i * s_];
+  for (int j = 0; j < s_; ++j) {
+    weights[j].setZero();
+    cost_weights[j] = 0.0;
+  }
+  const int rows = defect_->rows();
+  if (!worker.defect->addDefectHessian(z + nodeOffset(first), params(z), h, &node_[first], lambda + i * rows,
+                                       block, weights))
+    return false;
+  // A constant l (minimum time) integrates to h times a constant: no second derivatives.
+  if (!problem_.running_cost || sigma == 0.0 || cost_constant_) return true;
+  if (options_.quadrature == CostQuadrature::kCollocation)
+    worker.defect->addRunningCostHessian(*problem_.running_cost, z + nodeOffset(first), h, &node_[first],
+                                         &node_cost_grad_[first], sigma, block, weights, cost_weights);
+  else
+    addTrapezoidCostHessian(i, sigma, h, block, cost_weights);
+  return true;
+}
+
+void DesignCollocation::gatherNodeWeights(int n) {
+  // A knot is the last node of the interval before it and the first of its own: slots summed
+  // in that order, whichever threads filled them.
+  node_weight_[n].setZero();
+  node_cost_weight_[n] = 0.0;
+  const int i = n / (s_ - 1), j = n % (s_ - 1);
+  if (j == 0 && i > 0) {
+    node_weight_[n] += slot_weight_[(i - 1) * s_ + s_ - 1];
+    node_cost_weight_[n] += slot_cost_weight_[(i - 1) * s_ + s_ - 1];
+  }
+  if (i < numIntervals()) {
+    node_weight_[n] += slot_weight_[i * s_ + j];
+    node_cost_weight_[n] += slot_cost_weight_[i * s_ + j];
+  }
+}
+
+void DesignCollocation::addNodeHessian(const double* z, int n, Worker& worker) {
   // Node n joins the block of the interval it starts (the last knot: the last interval's).
   const int i = std::min(n / (s_ - 1), numIntervals() - 1);
   const int at = (n - firstNode(i)) * stride(), w = s_ * stride(), sx = stride();
   Eigen::MatrixXd& block = hess_block_[i];
   const double* x = z + nodeOffset(n);
   if (!node_weight_[n].isZero(0.0)) {
-    plant_->dynamicsHessian(x, x + nx_, params(z), node_weight_[n].data(), node_hessian_);
-    block.block(at, at, sx, sx) += node_hessian_.topLeftCorner(sx, sx);
-    block.block(w, at, np_, sx) += node_hessian_.bottomLeftCorner(np_, sx);
-    block.block(at, w, sx, np_) += node_hessian_.topRightCorner(sx, np_);
-    block.block(w, w, np_, np_) += node_hessian_.bottomRightCorner(np_, np_);
+    Eigen::MatrixXd& node_hessian = worker.node_hessian;
+    plant_->dynamicsHessian(x, x + nx_, params(z), node_weight_[n].data(), node_hessian);
+    block.block(at, at, sx, sx) += node_hessian.topLeftCorner(sx, sx);
+    block.block(w, at, np_, sx) += node_hessian.bottomLeftCorner(np_, sx);
+    block.block(at, w, sx, np_) += node_hessian.topRightCorner(sx, np_);
+    block.block(w, w, np_, np_) += node_hessian.bottomRightCorner(np_, np_);
   }
-  if (node_cost_weight_[n] != 0.0) {
-    problem_.running_cost->hessian(x, x + nx_, cost_hessian_);
-    block.block(at, at, sx, sx) += node_cost_weight_[n] * cost_hessian_;
+  if (node_cost_weight_[n] != 0.0 && cost_curved_) {
+    problem_.running_cost->hessian(x, x + nx_, worker.cost_hessian);
+    block.block(at, at, sx, sx) += node_cost_weight_[n] * worker.cost_hessian;
   }
 }
 
 bool DesignCollocation::hessianValues(const double* z, double sigma, const double* lambda, double* values) {
   if (!updateNodes(z, true)) return false;
-  const double* p = params(z);
-  const int rows = defect_->rows();
-  for (int n = 0; n < nodes_; ++n) {
-    node_weight_[n].setZero();
-    node_cost_weight_[n] = 0.0;
-  }
-  // Each interval's own terms; the node terms' weights are gathered on the way.
-  for (int i = 0; i < numIntervals(); ++i) {
-    const int first = firstNode(i);
-    const double h = step(z, i);
-    Eigen::MatrixXd& block = hess_block_[i];
-    block.setZero();
-    if (!defect_->addDefectHessian(z + nodeOffset(first), p, h, &node_[first], lambda + i * rows, block,
-                                   &node_weight_[first]))
-      return false;
-    if (!problem_.running_cost || sigma == 0.0) continue;
-    if (options_.quadrature == CostQuadrature::kCollocation)
-      defect_->addRunningCostHessian(*problem_.running_cost, z + nodeOffset(first), h, &node_[first],
-                                     &node_cost_grad_[first], sigma, block, &node_weight_[first],
-                                     &node_cost_weight_[first]);
-    else
-      addTrapezoidCostHessian(i, sigma, h, block);
-  }
-  for (int n = 0; n < nodes_; ++n) addNodeHessian(z, n);
+  // Each interval's own terms, the weights of its nodes' terms in its own slots ...
+  std::vector<char> ok(numIntervals(), 1);
+  pool_->run(numIntervals(), [&](int begin, int end, int k) {
+    for (int i = begin; i < end; ++i) ok[i] = addIntervalHessian(z, i, sigma, lambda, workers_[k]);
+  });
+  if (!std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) return false;
+  // ... then each node's, into the block of the interval it starts (each block written by
+  // one thread, its nodes in time order).
+  pool_->run(numIntervals(), [&](int begin, int end, int k) {
+    for (int i = begin; i < end; ++i) {
+      const int last = i + 1 == numIntervals() ? firstNode(i) + s_ : firstNode(i) + s_ - 1;
+      for (int n = firstNode(i); n < last; ++n) {
+        gatherNodeWeights(n);
+        addNodeHessian(z, n, workers_[k]);
+      }
+    }
+  });
   if (problem_.final_cost && sigma != 0.0) {
     problem_.final_cost->hessian(z + knotOffset(knots_ - 1), final_hessian_);
     const int at = (s_ - 1) * stride();

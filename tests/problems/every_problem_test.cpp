@@ -396,6 +396,63 @@ TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) 
     }
 }
 
+// Everything the solver asks of the NLP at z: objective gradient, constraints, Jacobian and
+// Hessian values, and whether each call succeeded.
+struct NlpValues {
+  Eigen::VectorXd gradient, g, jacobian, hessian;
+  bool ok = true;
+  bool operator==(const NlpValues& o) const {
+    return ok == o.ok && gradient == o.gradient && g == o.g && jacobian == o.jacobian && hessian == o.hessian;
+  }
+};
+
+NlpValues valuesAt(DesignCollocation& nlp, const Eigen::VectorXd& z, const Eigen::VectorXd& lambda) {
+  NlpValues v;
+  v.gradient.setConstant(nlp.numVariables(), 7.0);  // garbage in: every entry must be written
+  v.g.setConstant(nlp.numConstraints(), 7.0);
+  v.jacobian.setConstant(static_cast<int>(nlp.jacobianRows().size()), 7.0);
+  v.hessian.setConstant(static_cast<int>(nlp.hessianRows().size()), 7.0);
+  // In a solver's order: the values first (the nodes' f without Jets), then the derivatives.
+  v.ok = nlp.constraints(z.data(), v.g.data()) && nlp.objectiveGradient(z.data(), v.gradient.data()) &&
+         nlp.jacobianValues(z.data(), v.jacobian.data()) && nlp.hessianValues(z.data(), 0.7, lambda.data(), v.hessian.data());
+  return v;
+}
+
+// The Jacobian and Hessian split among threads (DesignCollocation::setThreads) sum every
+// entry in the same order as one thread: the values are the same bits for 1, 2 and 3
+// threads, on 7 intervals (chunks that end mid-mesh), in every transcription and
+// formulation, with free steps and the trapezoid cost rule too. One object evaluated at a
+// second point agrees with a fresh one there (what it keeps between calls is right).
+TEST_P(EveryProblem, ThreadsGiveTheSameBitsInEveryTranscription) {
+  for (const std::string& t : transcriptionNames())
+    for (ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented})
+      for (int variant = 0; variant < 3; ++variant) {
+        CollocationOptions options;
+        options.knots = 8;
+        options.formulation = f;
+        options.transcription = parseTranscription(t);
+        if (variant == 1) options.time_steps = TimeSteps::kFree;
+        if (variant == 2) options.quadrature = CostQuadrature::kTrapezoid;
+        const std::string what = t + ", " + toString(f) + ", variant " + std::to_string(variant);
+        DesignCollocation one(problem(), options);
+        const Eigen::VectorXd z1 = testing::randomPointWithin(one, 11), z2 = testing::randomPointWithin(one, 12);
+        Eigen::VectorXd lambda(one.numConstraints());
+        std::mt19937 rng(13);
+        for (int r = 0; r < lambda.size(); ++r) lambda(r) = within(-1.0, 1.0, rng);
+        const NlpValues first = valuesAt(one, z1, lambda), second = valuesAt(one, z2, lambda);
+        ASSERT_TRUE(first.ok && second.ok) << what;
+        DesignCollocation fresh(problem(), options);
+        EXPECT_TRUE(valuesAt(fresh, z2, lambda) == second) << what << ": an object's second point";
+        for (int threads : {2, 3}) {
+          DesignCollocation many(problem(), options);
+          many.setThreads(threads);
+          ASSERT_EQ(many.threads(), threads);
+          EXPECT_TRUE(valuesAt(many, z1, lambda) == first) << what << ", " << threads << " threads";
+          EXPECT_TRUE(valuesAt(many, z2, lambda) == second) << what << ", " << threads << " threads, second point";
+        }
+      }
+}
+
 // The library's own checker (coopt/derivative_check.h, `coopt solve --check-derivatives`)
 // passes on every problem, in both formulations and a low- and a high-order transcription.
 TEST_P(EveryProblem, DerivativeCheckPassesAtTheGuess) {

@@ -72,7 +72,8 @@ def solve(problem, *, check=True, **options):
     limits), bound_midpoints, settings
     ({KEY: VALUE} as --set), config (a JSON settings file), init (a Result, or a
     solution.json or its folder, to start from), tol, max_iter, hessian, scaling,
-    print_level, ipopt ({NAME: VALUE}, any Ipopt option), check_derivatives.
+    print_level, ipopt ({NAME: VALUE}, any Ipopt option), check_derivatives, threads
+    (evaluation threads, 0 or None: the hardware's; the results are the same for any).
 
     Returns a Result. With check=True (the default) a solve that fails, or converges to a
     point the verification refuses, raises SolveError (its .result is that point); with

@@ -44,7 +44,7 @@ def solve_request(problem, *, knots=None, transcription=None, formulation=None, 
                   quadrature=None, mesh=None, refine=None, refine_max_iter=None, refine_max_intervals=None,
                   bound_midpoints=False, settings=None, config=None, init=None,
                   tol=None, max_iter=None, hessian=None, scaling=None, print_level=None, ipopt=None,
-                  check_derivatives=False):
+                  check_derivatives=False, threads=None):
     """The request of one solve (see coopt.solve for the arguments)."""
     from ._problem import Problem  # noqa: import here: Problem uses this module's helpers
     request = _coopt.SolveRequest()
@@ -93,6 +93,10 @@ def solve_request(problem, *, knots=None, transcription=None, formulation=None, 
         request.refine_max_intervals = int(refine_max_intervals)
     request.bound_midpoints = bool(bound_midpoints)
     request.check_derivatives = bool(check_derivatives)
+    if threads is not None:
+        if isinstance(threads, bool) or not isinstance(threads, numbers.Integral) or threads < 0:
+            raise ValueError(f"threads={threads!r}: expected a whole number, 0 (the hardware's) or more")
+        request.threads = int(threads)
     if config is not None:
         request.config = os.fspath(config)
     options = request.ipopt

@@ -139,7 +139,8 @@ PYBIND11_MODULE(_coopt, m) {
       .def_readwrite("refine_max_passes", &io::SolveRequest::refine_max_passes)
       .def_readwrite("refine_max_intervals", &io::SolveRequest::refine_max_intervals)
       .def_readwrite("bound_midpoints", &io::SolveRequest::bound_midpoints)
-      .def_readwrite("check_derivatives", &io::SolveRequest::check_derivatives);
+      .def_readwrite("check_derivatives", &io::SolveRequest::check_derivatives)
+      .def_readwrite("threads", &io::SolveRequest::threads);
 
   py::class_<NativeResult, std::shared_ptr<NativeResult>>(m, "NativeResult")
       .def_property_readonly("document", &NativeResult::document)

@@ -20,7 +20,10 @@
 // Pitfalls:
 //  1. Each evaluation at a new z first evaluates every node once (values, or values and
 //     Jet Jacobians); the objective, defects and Jacobian at that z all reuse it.
-//  2. Evaluation is not thread-safe: the object owns its workspace.
+//  2. Evaluation is not thread-safe: the object owns its workspace. It may use threads of
+//     its own (setThreads()): the nodes' and intervals' Jacobians and Hessians are split
+//     among them, each written by one thread and summed in a fixed order, so the values
+//     are bit-identical for any number of threads.
 //  3. An explicit CollocationOptions is taken as given (only knots = 0 falls back to the
 //     problem's); to solve as the problem intends, use the one-argument constructor or
 //     start from problem.defaults.
@@ -35,6 +38,7 @@
 #include "coopt/interval_defect.h"
 #include "coopt/nlp.h"
 #include "coopt/trajectory_problem.h"
+#include "coopt/worker_pool.h"
 
 namespace coopt {
 namespace detail {
@@ -155,6 +159,11 @@ class DesignCollocation final : public Nlp {
   /// The value of each Mayer term (coopt/problem_terms.h), unweighted, at z.
   Eigen::VectorXd mayerValues(const double* z) const;
 
+  /// Evaluate the Jacobian and Hessian with this many threads, the caller's included
+  /// (0 = the hardware's; 1, the default, = the caller's only). Same values for any count.
+  void setThreads(int threads);
+  int threads() const { return pool_->size(); }
+
   /// Number of node dynamics evaluations with a Jacobian since construction (for tests and
   /// benchmarks).
   long nodeJacobianEvaluations() const { return node_jacobian_evals_; }
@@ -190,9 +199,21 @@ class DesignCollocation final : public Nlp {
   // (Plant::dynamicsPattern, RunningCost::pattern, FinalCost::pattern); dense if that fails.
   void derivePatterns();
   // The trapezoid cost quadrature's second derivatives (CostQuadrature::kTrapezoid).
-  void addTrapezoidCostHessian(int interval, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block);
+  void addTrapezoidCostHessian(int interval, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block,
+                               double* cost_weights);
+  // What one thread evaluates with: its own defect (which owns workspace) and scratch.
+  struct Worker {
+    std::unique_ptr<IntervalDefect> defect;
+    Eigen::MatrixXd interval_jacobian, node_hessian, cost_hessian;
+    Eigen::VectorXd interval_defect;
+  };
+  Worker makeWorker() const;
+  // Interval i's own Hessian terms into its block; its nodes' weights into its own slots.
+  bool addIntervalHessian(const double* z, int i, double sigma, const double* lambda, Worker& worker);
   // Adds node n's f and l Hessians, with the weights gathered, to its interval's block.
-  void addNodeHessian(const double* z, int n);
+  void addNodeHessian(const double* z, int n, Worker& worker);
+  // The weights of node n's f and l Hessians: its intervals' slots, summed in time order.
+  void gatherNodeWeights(int n);
 
   TrajectoryProblem problem_;  // in transcribed (possibly augmented) terms
   TrajectoryProblem original_;
@@ -216,7 +237,16 @@ class DesignCollocation final : public Nlp {
   std::vector<Eigen::MatrixXd> hess_block_;     // per interval, over [w p h]
   std::vector<Eigen::VectorXd> node_weight_;    // weights of each node's f Hessian
   std::vector<double> node_cost_weight_;        // weight of each node's l Hessian
-  Eigen::MatrixXd node_hessian_, cost_hessian_, final_hessian_;
+  // The same, as each interval adds them: slot i s + j for interval i's node j.
+  std::vector<Eigen::VectorXd> slot_weight_;
+  std::vector<double> slot_cost_weight_;
+  Eigen::MatrixXd final_hessian_;
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<Worker> workers_;  // one per thread of pool_
+  // The running cost's pattern: no curvature (no Hessian terms), or constant (l's gradient
+  // zero too: the objective's gradient is d/dh only, the bat's t_f).
+  bool cost_curved_ = true, cost_constant_ = false;
+  Eigen::VectorXd cost_gradient_;  // a constant l's objective gradient, once known
   Eigen::VectorXd warm_start_;  // empty: start from the problem's guess
   std::vector<double> step_scale_;  // c_i = N (tau_{i+1} - tau_i): h_i = c_i h with equal steps
   std::vector<double> cached_z_;

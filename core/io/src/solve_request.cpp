@@ -80,6 +80,9 @@ study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveReque
   if (a.refine_max_passes < 1 || a.refine_max_intervals < 1)
     throw std::invalid_argument("--refine-max-iter and --refine-max-intervals must be at least 1");
   s.options.check_derivatives = a.check_derivatives;
+  if (a.threads < 0)
+    throw std::invalid_argument("--threads " + std::to_string(a.threads) + ": the threads must be 0 (the hardware's) or more");
+  s.options.threads = a.threads;
   s.options.stop = a.stop;
   return s;
 }

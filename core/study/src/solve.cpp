@@ -90,6 +90,7 @@ namespace {
 
 SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& options) {
   DesignCollocation nlp(problem, collocationOf(problem, options));
+  nlp.setThreads(options.threads);
   if (options.warm_start) nlp.setInitialGuess(*options.warm_start);
   const Eigen::VectorXd z0 = checkStartIsFinite(nlp, problem.name, options.warm_start.has_value());
   SolveReport r;

@@ -41,6 +41,7 @@ struct SolveRequest {
   int refine_max_intervals = 1000;
   bool bound_midpoints = false;    ///< CollocationOptions::bound_midpoints
   bool check_derivatives = false;  ///< finite-difference check where the solve starts and ends
+  int threads = 0;                 ///< evaluation threads, 0 = the hardware's (study::SolveOptions::threads)
   StopToken stop;                  ///< the caller's; never text
 };
 

@@ -52,6 +52,9 @@ struct SolveOptions {
   std::optional<CollocationOptions> collocation;
   /// Ipopt's settings.
   IpoptOptions ipopt;
+  /// Threads that evaluate the NLP's Jacobian and Hessian (DesignCollocation::setThreads;
+  /// 0 = the hardware's). The results are the same bits for any count.
+  int threads = 0;
   /// The re-simulation's tolerances.
   VerificationOptions verification;
   /// Start here (resampled onto the mesh) instead of the problem's guess.

@@ -1,0 +1,70 @@
+#include "coopt/worker_pool.h"
+
+#include <atomic>
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace coopt {
+namespace {
+
+// Every index of [0, count) is visited once, by the worker whose fixed, contiguous chunk
+// holds it, for counts below, at and above the pool's size.
+TEST(WorkerPool, VisitsEveryIndexOnceInFixedContiguousChunks) {
+  for (int threads : {1, 2, 3, 5}) {
+    WorkerPool pool(threads);
+    ASSERT_EQ(pool.size(), threads);
+    for (int count : {0, 1, 2, 4, 7, 100}) {
+      for (int round = 0; round < 3; ++round) {
+        std::vector<int> visits(count, 0), worker_of(count, -1);
+        std::vector<int> begins(threads, -1), ends(threads, -1);
+        pool.run(count, [&](int begin, int end, int worker) {
+          begins[worker] = begin;
+          ends[worker] = end;
+          for (int i = begin; i < end; ++i) {
+            ++visits[i];
+            worker_of[i] = worker;
+          }
+        });
+        for (int i = 0; i < count; ++i) EXPECT_EQ(visits[i], 1) << threads << " threads, index " << i << " of " << count;
+        // Chunk k is [k count / size, (k + 1) count / size): every worker ran, in order.
+        for (int k = 0; k < threads; ++k) {
+          EXPECT_EQ(begins[k], static_cast<int>(static_cast<long>(count) * k / threads));
+          EXPECT_EQ(ends[k], static_cast<int>(static_cast<long>(count) * (k + 1) / threads));
+        }
+        for (int i = 1; i < count; ++i) EXPECT_LE(worker_of[i - 1], worker_of[i]);
+      }
+    }
+  }
+}
+
+TEST(WorkerPool, ZeroThreadsMeansTheHardwaresAndNegativeIsRefused) {
+  EXPECT_EQ(WorkerPool(0).size(), WorkerPool::hardwareThreads());
+  EXPECT_GE(WorkerPool::hardwareThreads(), 1);
+  EXPECT_THROW(WorkerPool(-1), std::invalid_argument);
+}
+
+// A chunk that throws does not leave the others running: run() waits, then rethrows, and
+// the pool serves the next call.
+TEST(WorkerPool, RethrowsAChunksExceptionAfterEveryChunkHasFinished) {
+  WorkerPool pool(3);
+  for (int thrower : {0, 1, 2}) {
+    std::atomic<int> finished{0};
+    EXPECT_THROW(pool.run(30,
+                          [&](int, int, int worker) {
+                            if (worker == thrower) throw std::runtime_error("chunk failed");
+                            ++finished;
+                          }),
+                 std::runtime_error);
+    EXPECT_EQ(finished.load(), 2) << "thrower " << thrower;
+  }
+  int sum = 0;
+  pool.run(1, [&](int begin, int end, int) {
+    if (end > begin) sum += end - begin;  // the empty chunks write nothing
+  });
+  EXPECT_EQ(sum, 1);
+}
+
+}  // namespace
+}  // namespace coopt
