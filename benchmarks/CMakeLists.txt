@@ -15,3 +15,8 @@ target_link_libraries(coopt_solve_benchmark PRIVATE coopt::ipopt coopt::problems
 # Mesh refinement against uniform meshes: time and nodes to a re-simulation error.
 add_executable(coopt_time_to_accuracy time_to_accuracy_benchmark.cpp)
 target_link_libraries(coopt_time_to_accuracy PRIVATE coopt::io coopt::study coopt::problems CLI11::CLI11 coopt_warnings)
+
+# The bat's solve split (Ipopt's own time against our evaluations, per call, on 1 and 2
+# threads) and its studies' times, cold and warm.
+add_executable(coopt_speed speed_benchmark.cpp)
+target_link_libraries(coopt_speed PRIVATE coopt::study coopt::problems CLI11::CLI11 coopt_warnings)

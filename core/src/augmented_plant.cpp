@@ -47,6 +47,21 @@ void AugmentedPlant::dynamicsHessian(const double* y, const double* u, const dou
   detail::rotateRows(hessian, nx_, nx_ + nu_, n);
 }
 
+void AugmentedPlant::dynamicsJacobianAndHessian(const double* y, const double* u, const double*,
+                                                const double* weights, double* ydot,
+                                                Eigen::Ref<Eigen::MatrixXd> jacobian,
+                                                Eigen::Ref<Eigen::MatrixXd> hessian) const {
+  // As dynamicsJacobian() and dynamicsHessian(), from one pass of the base.
+  auto top = jacobian.topRows(nx_);
+  base_->dynamicsJacobianAndHessian(y, u, y + nx_, weights, ydot, top, hessian);
+  for (int i = 0; i < np_; ++i) ydot[nx_ + i] = 0.0;
+  const int n = nx_ + nu_ + np_;
+  detail::rotateColumns(top, nx_, nx_ + nu_, n);
+  jacobian.bottomRows(np_).setZero();
+  detail::rotateColumns(hessian, nx_, nx_ + nu_, n);
+  detail::rotateRows(hessian, nx_, nx_ + nu_, n);
+}
+
 DerivativePattern AugmentedPlant::dynamicsPattern() const {
   const DerivativePattern base = base_->dynamicsPattern();
   const int n = nx_ + nu_ + np_;

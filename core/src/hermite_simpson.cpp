@@ -47,7 +47,7 @@ HermiteSimpsonDefect::HermiteSimpsonDefect(const Plant& plant, bool bound_midpoi
   jm_.setZero(m, jacobianCols());
   hm_.setZero(m, m);
   lhess_.setZero(nx_ + nu_, nx_ + nu_);
-  chain_.setZero(jacobianCols(), m);
+  chain_.setZero(m, jacobianCols());
   nu_w_.setZero(nx_);
   mu_.setZero(nx_);
   cross_.setZero(jacobianCols());
@@ -59,6 +59,25 @@ void HermiteSimpsonDefect::formMidpointArgumentJacobian() {
   jm_.topRows(nx_) = dc_;
   for (int i = 0; i < nu_; ++i) jm_(nx_ + i, nx_ + i) = jm_(nx_ + i, s + nx_ + i) = 0.5;
   for (int i = 0; i < np_; ++i) jm_(s + i, 2 * s + i) = 1.0;
+}
+
+void HermiteSimpsonDefect::addMidpointCurvature(const Eigen::MatrixXd& H, Eigen::Ref<Eigen::MatrixXd> block) {
+  // J_m^T H J_m with J_m = d[c; u_mid; p]/d[w p h]: c's rows are dc_, u_mid's average the
+  // two knots' inputs and p's select a column, so only dc_ is multiplied out; the other
+  // rows are copies of columns and rows (a third of the dense product's work).
+  const int s = nx_ + nu_, cp = 2 * s;
+  chain_.noalias() = H.leftCols(nx_) * dc_;  // H J_m, (nx + nu + np) x cols
+  for (int i = 0; i < nu_; ++i) {
+    chain_.col(nx_ + i) += 0.5 * H.col(nx_ + i);
+    chain_.col(s + nx_ + i) += 0.5 * H.col(nx_ + i);
+  }
+  for (int j = 0; j < np_; ++j) chain_.col(cp + j) += H.col(s + j);
+  block.noalias() += dc_.transpose() * chain_.topRows(nx_);
+  for (int i = 0; i < nu_; ++i) {
+    block.row(nx_ + i) += 0.5 * chain_.row(nx_ + i);
+    block.row(s + nx_ + i) += 0.5 * chain_.row(nx_ + i);
+  }
+  for (int j = 0; j < np_; ++j) block.row(cp + j) += chain_.row(s + j);
 }
 
 void HermiteSimpsonDefect::addStateCurvature(const Eigen::VectorXd& nu, double h, const NodeDynamics* f,
@@ -82,14 +101,11 @@ bool HermiteSimpsonDefect::addDefectHessian(const double* w, const double* p, do
                                             Eigen::Ref<Eigen::MatrixXd> block,
                                             Eigen::VectorXd* node_weights) {
   midpoint(w, h, f, true);
-  plant_.dynamicsJacobian(c_.data(), um_.data(), p, mid_.f.data(), mid_.jacobian);
-  plant_.dynamicsHessian(c_.data(), um_.data(), p, lambda, hm_);
+  plant_.dynamicsJacobianAndHessian(c_.data(), um_.data(), p, lambda, mid_.f.data(), mid_.jacobian, hm_);
   if (!mid_.jacobian.allFinite() || !hm_.allFinite()) return false;
   const Eigen::Map<const Eigen::VectorXd> lam(lambda, nx_);
   // lambda^T f(m(w)): J_m^T (lambda^T f'') J_m, plus (f_c^T lambda)^T c''.
-  formMidpointArgumentJacobian();
-  chain_.noalias() = jm_.transpose() * hm_;
-  block.noalias() += chain_ * jm_;
+  addMidpointCurvature(hm_, block);
   nu_w_.noalias() = mid_.jacobian.leftCols(nx_).transpose() * lam;
   addStateCurvature(nu_w_, h, f, block, node_weights);
   // -lambda^T cdot (3.8): +lambda/4 on both knots' f, and -(3/2h) lambda^T (x1 - x0) in h.

@@ -142,6 +142,18 @@ void expectSecondDerivativesMatch(const TrajectoryProblem& p, const std::string&
     plant.dynamicsHessian(w.data(), w.data() + nx, w.data() + nx + nu, c.data(), H);
     const std::string at = what + ", trial " + std::to_string(trial);
     expectHessianMatchesGradientDifferences(H, w, lo, hi, weightedJacobian, at + ", plant");
+    // Both at once (Plant::dynamicsJacobianAndHessian): the same Hessian, and the values
+    // and Jacobian of the separate calls to rounding.
+    {
+      Eigen::VectorXd f(nx), f_both(nx);
+      Eigen::MatrixXd J(nx, n), J_both = Eigen::MatrixXd::Constant(nx, n, 7.0), H_both = Eigen::MatrixXd::Constant(n, n, 7.0);
+      plant.dynamicsJacobian(w.data(), w.data() + nx, w.data() + nx + nu, f.data(), J);
+      plant.dynamicsJacobianAndHessian(w.data(), w.data() + nx, w.data() + nx + nu, c.data(), f_both.data(), J_both, H_both);
+      EXPECT_TRUE(H_both == H) << at << ": the Hessian of dynamicsJacobianAndHessian";
+      const double scale = 1.0 + J.cwiseAbs().maxCoeff() + f.cwiseAbs().maxCoeff();
+      EXPECT_LE((J_both - J).cwiseAbs().maxCoeff(), 1e-13 * scale) << at << ": its Jacobian";
+      EXPECT_LE((f_both - f).cwiseAbs().maxCoeff(), 1e-13 * scale) << at << ": its values";
+    }
     if (p.running_cost) {  // l(x, u) over [x | u]
       const Eigen::VectorXd xu = w.head(nx + nu);
       const auto gradient = [&](const Eigen::VectorXd& z) {

@@ -29,6 +29,9 @@ class AugmentedPlant final : public Plant {
   /// The alpha rows have zero dynamics, so only the first nx weights matter.
   void dynamicsHessian(const double* y, const double* u, const double* p, const double* weights,
                        Eigen::Ref<Eigen::MatrixXd> hessian) const override;
+  void dynamicsJacobianAndHessian(const double* y, const double* u, const double* p, const double* weights,
+                                  double* ydot, Eigen::Ref<Eigen::MatrixXd> jacobian,
+                                  Eigen::Ref<Eigen::MatrixXd> hessian) const override;
   /// The base's pattern, its columns moved as the Jacobian's are; the alpha rows are empty.
   DerivativePattern dynamicsPattern() const override;
 

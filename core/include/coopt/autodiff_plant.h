@@ -82,6 +82,17 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
     }
   }
 
+  void dynamicsJacobianAndHessian(const double* x, const double* u, const double* p, const double* weights,
+                                  double* xdot, Eigen::Ref<Eigen::MatrixXd> jacobian,
+                                  Eigen::Ref<Eigen::MatrixXd> hessian) const override {
+    if constexpr (!kHessian) {
+      dynamicsJacobian(x, u, p, xdot, jacobian);
+      hessian.setConstant(std::numeric_limits<double>::quiet_NaN());
+    } else {
+      weightedHessian(x, u, p, weights, hessian, xdot, &jacobian);
+    }
+  }
+
   /// Traced from the functor (dependency_tracer.h); dense if it branches on its arguments.
   DerivativePattern dynamicsPattern() const override {
     return tracePattern<kWidth>(kStates, [this](const auto* w, auto* xdot) {
@@ -95,8 +106,10 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
   std::shared_ptr<const Plant> withConstantsAsParameters() const override { return plantWithConstantsAsParameters(functor_); }
 
  private:
+  // With xdot and jacobian given, also the values and first derivatives the pass carries.
   void weightedHessian(const double* x, const double* u, const double* p, const double* weights,
-                       Eigen::Ref<Eigen::MatrixXd> hessian) const {
+                       Eigen::Ref<Eigen::MatrixXd> hessian, double* xdot = nullptr,
+                       Eigen::Ref<Eigen::MatrixXd>* jacobian = nullptr) const {
     // Seeded in place (Jet(z_i, i) as above): a temporary per entry would copy a whole
     // HessianJet (2.7 KB for the bat).
     std::array<HJet, kWidth> seeded;
@@ -111,6 +124,11 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
     // A weight of exactly 0 skips its row: less work, and 0 * inf cannot make a NaN.
     for (int r = 0; r < kStates; ++r)
       if (weights[r] != 0.0) hessian.noalias() += weights[r] * out[r].h;
+    if (!jacobian) return;
+    for (int r = 0; r < kStates; ++r) {
+      xdot[r] = out[r].a;
+      jacobian->row(r) = out[r].v.transpose();
+    }
   }
 
   using FunctorPlant<Functor, kStates>::functor_;

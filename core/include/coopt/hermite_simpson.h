@@ -59,6 +59,8 @@ class HermiteSimpsonDefect final : public IntervalDefect {
  private:
   // dm/d[w p h] for the midpoint's arguments m = [c; u_mid; p], from dc_.
   void formMidpointArgumentJacobian();
+  // block += J_m^T H J_m, J_m = d[c; u_mid; p]/d[w p h], H over [c | u_mid | p]; midpoint() first.
+  void addMidpointCurvature(const Eigen::MatrixXd& H, Eigen::Ref<Eigen::MatrixXd> block);
   // nu^T c's second derivatives beyond the knots' f Hessians: (h/8) nu on knot 0's f,
   // -(h/8) nu on knot 1's, and the h cross terms (f0' - f1')/8 of (3.7).
   void addStateCurvature(const Eigen::VectorXd& nu, double h, const NodeDynamics* f,
@@ -80,7 +82,7 @@ class HermiteSimpsonDefect final : public IntervalDefect {
   Eigen::VectorXd c_, um_, cdot_, cost_grad_, mu_;
   NodeDynamics mid_;
   Eigen::MatrixXd dc_, dcdot_;
-  Eigen::MatrixXd jm_, hm_, lhess_, chain_;  // second-derivative workspace
+  Eigen::MatrixXd jm_, hm_, lhess_, chain_;  // second-derivative workspace (chain_: H J_m)
   Eigen::VectorXd nu_w_;
   Eigen::RowVectorXd cross_;
 };

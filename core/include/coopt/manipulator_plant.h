@@ -139,26 +139,28 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
 
   void dynamicsHessian(const double* x, const double* u, const double* p, const double* weights,
                        Eigen::Ref<Eigen::MatrixXd> hessian) const override {
-    // The top half of xdot is linear in z: only the weights of qdd matter.
-    const Vector w = Eigen::Map<const Vector>(weights + kDof);
-    hessian.setZero();
-    if ((w.array() == 0.0).all()) return;
-    const Packed z(x, u, p);
-    Values values;  // qdd and mu are needed to contract each pass, so values come first
-    evaluateValues(x, u, p, values, true);
-    const Vector mu = values.inverse * w;
-    Mat R = Mat::Zero(), D = Mat::Zero();
-    Square G = Square::Zero();
-    secondOrderPass(z, mu, values.qdd, R, D, G);
-    const Mat A = values.inverse.lazyProduct(R);
-    // D^T A + A^T D: D is non-zero only in the mass matrix's active columns.
-    for (int k = 0; k < mass_.count; ++k) {
-      const int i = massColumn(mass_.index[k]);
-      const Eigen::Matrix<double, 1, kWidth> DtA = D.col(i).transpose() * A;
-      G.row(i) -= DtA;
-      G.col(i) -= DtA.transpose();
+    Values values;
+    Mat A;
+    if (!hessianPass(x, u, p, weights, values, A, hessian)) hessian.setZero();
+  }
+
+  void dynamicsJacobianAndHessian(const double* x, const double* u, const double* p, const double* weights,
+                                  double* xdot, Eigen::Ref<Eigen::MatrixXd> jacobian,
+                                  Eigen::Ref<Eigen::MatrixXd> hessian) const override {
+    Values values;
+    Mat A;
+    if (!hessianPass(x, u, p, weights, values, A, hessian)) {  // no curvature asked for
+      hessian.setZero();
+      dynamicsJacobian(x, u, p, xdot, jacobian);
+      return;
     }
-    hessian = G;
+    for (int i = 0; i < kDof; ++i) {
+      xdot[i] = x[kDof + i];
+      xdot[kDof + i] = values.qdd(i);
+    }
+    jacobian.setZero();
+    for (int i = 0; i < kDof; ++i) jacobian(i, kDof + i) = 1.0;
+    jacobian.bottomRows(kDof) = A;
   }
 
  private:
@@ -198,6 +200,30 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
       qdd.noalias() = inverse * (tau - N);
     }
   };
+
+  // The weighted Hessian, with the values and A = dqdd/dz it passes through; false (and
+  // nothing computed) when every weight of qdd is 0: the top half of xdot is linear in z.
+  bool hessianPass(const double* x, const double* u, const double* p, const double* weights, Values& values,
+                   Mat& A, Eigen::Ref<Eigen::MatrixXd> hessian) const {
+    const Vector w = Eigen::Map<const Vector>(weights + kDof);
+    if ((w.array() == 0.0).all()) return false;
+    const Packed z(x, u, p);
+    evaluateValues(x, u, p, values, true);  // qdd and mu are needed to contract each pass
+    const Vector mu = values.inverse * w;
+    Mat R = Mat::Zero(), D = Mat::Zero();
+    Square G = Square::Zero();
+    secondOrderPass(z, mu, values.qdd, R, D, G);
+    A = values.inverse.lazyProduct(R);
+    // D^T A + A^T D: D is non-zero only in the mass matrix's active columns.
+    for (int k = 0; k < mass_.count; ++k) {
+      const int i = massColumn(mass_.index[k]);
+      const Eigen::Matrix<double, 1, kWidth> DtA = D.col(i).transpose() * A;
+      G.row(i) -= DtA;
+      G.col(i) -= DtA.transpose();
+    }
+    hessian = G;
+    return true;
+  }
 
   void evaluateValues(const double* x, const double* u, const double* p, Values& values,
                       bool with_inverse) const {

@@ -71,6 +71,18 @@ class Plant {
   virtual void dynamicsHessian(const double* x, const double* u, const double* p,
                                const double* weights, Eigen::Ref<Eigen::MatrixXd> hessian) const = 0;
 
+  /// dynamicsJacobian() and dynamicsHessian() at one point, for a caller that needs both
+  /// (the Hessian at a Hermite-Simpson midpoint). A Hessian pass computes the first
+  /// derivatives too, so the adapters override this to do the work once; this default
+  /// calls the two. The Jacobian may differ from dynamicsJacobian()'s in the last bits.
+  virtual void dynamicsJacobianAndHessian(const double* x, const double* u, const double* p,
+                                          const double* weights, double* xdot,
+                                          Eigen::Ref<Eigen::MatrixXd> jacobian,
+                                          Eigen::Ref<Eigen::MatrixXd> hessian) const {
+    dynamicsJacobian(x, u, p, xdot, jacobian);
+    dynamicsHessian(x, u, p, weights, hessian);
+  }
+
   /// Which entries of dynamicsJacobian() (numStates() x jacobianCols()) and of
   /// dynamicsHessian() (for any weights) may be non-zero anywhere: the collocation's
   /// sparsity is built from it. The adapters trace their templated code
