@@ -13,6 +13,9 @@
 namespace coopt {
 namespace {
 
+// How far a warm start with multipliers pushes its point and duals into the bounds' interior.
+constexpr double kWarmStartPush = 1e-9;
+
 SolverStatus fromIpopt(Ipopt::ApplicationReturnStatus s) {
   using A = Ipopt::ApplicationReturnStatus;
   switch (s) {
@@ -81,7 +84,7 @@ IpoptSolver::IpoptSolver(IpoptOptions options) : options_(std::move(options)) {
   validate(options_);
 }
 
-SolverResult IpoptSolver::solve(Nlp& nlp, const StopToken& stop) const {
+SolverResult IpoptSolver::solve(Nlp& nlp, const StopToken& stop, const NlpMultipliers* duals) const {
   SolverResult result;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");  // no banner
@@ -105,6 +108,24 @@ SolverResult IpoptSolver::solve(Nlp& nlp, const StopToken& stop) const {
   app->Options()->SetStringValue("nlp_scaling_method", options_.scaling == "off" ? "none"
                                                        : proposed            ? "user-scaling"
                                                                              : "gradient-based");
+  if (duals) {
+    if (!duals->fits(nlp.numVariables(), nlp.numConstraints())) {
+      result.status = SolverStatus::kInvalidOption;
+      result.message = "the starting multipliers do not fit this NLP (sizes or non-finite values)";
+      return result;
+    }
+    // Ipopt's default pushes of 1e-3 move an optimum's point and duals off the bounds it
+    // rides. The bat re-solved from its own optimum and duals: pushes of 1e-9 converge at
+    // once to the same t_f (4e-16 apart); 1e-8 to 1e-6 take 2 to 9 iterations to a point
+    // 1.4e-6 below it, which the relaxed bounds allow. (From a sweep neighbour 1e-6 saved
+    // a fifth of the iterations, not worth an optimum that moves.)
+    app->Options()->SetStringValue("warm_start_init_point", "yes");
+    app->Options()->SetNumericValue("warm_start_bound_push", kWarmStartPush);
+    app->Options()->SetNumericValue("warm_start_bound_frac", kWarmStartPush);
+    app->Options()->SetNumericValue("warm_start_slack_bound_push", kWarmStartPush);
+    app->Options()->SetNumericValue("warm_start_slack_bound_frac", kWarmStartPush);
+    app->Options()->SetNumericValue("warm_start_mult_bound_push", kWarmStartPush);
+  }
   for (const auto& [name, value] : options_.raw) {
     const std::string error = setRawOption(*app, name, value);
     if (!error.empty()) {
@@ -131,7 +152,7 @@ SolverResult IpoptSolver::solve(Nlp& nlp, const StopToken& stop) const {
     return result;
   }
 
-  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, exact, user_scaling ? &factors : nullptr, stop);
+  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, exact, user_scaling ? &factors : nullptr, stop, duals);
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -43,11 +43,13 @@ class ScopedTimer {
 
 }  // namespace
 
-NlpAdapter::NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling, StopToken stop)
+NlpAdapter::NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling, StopToken stop,
+                       const NlpMultipliers* start)
     : nlp_(nlp),
       exact_hessian_(exact_hessian),
       scaling_(scaling),
       stop_(std::move(stop)),
+      start_(start),
       variable_scale_(scaling ? scaling->variables : Eigen::VectorXd::Ones(nlp.numVariables())),
       physical_z_(nlp.numVariables()) {}
 
@@ -83,10 +85,17 @@ bool NlpAdapter::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Numb
 }
 
 bool NlpAdapter::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                                    Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                                    Ipopt::Number*) {
-  if (!init_x || init_z || init_lambda) return false;  // no warm start of multipliers
+                                    Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                                    Ipopt::Number* lambda) {
+  if (!init_x || ((init_z || init_lambda) && !start_)) return false;
   Eigen::Map<Eigen::VectorXd>(x, n) = nlp_.initialPoint().cwiseProduct(variable_scale_);
+  // The inverse of finalize_solution's: a bound multiplier of x = d z is one of z over d;
+  // lambda is the constraints' own (Ipopt scales the constraints and objective itself).
+  if (init_z) {
+    Eigen::Map<Eigen::VectorXd>(z_L, n) = start_->lower.cwiseQuotient(variable_scale_);
+    Eigen::Map<Eigen::VectorXd>(z_U, n) = start_->upper.cwiseQuotient(variable_scale_);
+  }
+  if (init_lambda) Eigen::Map<Eigen::VectorXd>(lambda, m) = start_->constraints;
   return true;
 }
 

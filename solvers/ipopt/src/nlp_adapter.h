@@ -12,6 +12,7 @@
 #include <IpTNLP.hpp>
 
 #include "coopt/nlp.h"
+#include "coopt/nlp_multipliers.h"
 #include "coopt/stop_token.h"
 
 namespace coopt {
@@ -28,7 +29,10 @@ class NlpAdapter final : public Ipopt::TNLP {
   /// scaling: what get_scaling_parameters answers; null: none (Ipopt then asks only with
   /// nlp_scaling_method=user-scaling, which the solver does not set without factors).
   /// stop: asked at every iteration; once requested, Ipopt ends with User_Requested_Stop.
-  NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling, StopToken stop);
+  /// start: multipliers for get_starting_point (sized for nlp: NlpMultipliers::fits), which
+  /// Ipopt asks for with warm_start_init_point=yes; null: none, and Ipopt must not ask.
+  NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling, StopToken stop,
+             const NlpMultipliers* start = nullptr);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -85,6 +89,7 @@ class NlpAdapter final : public Ipopt::TNLP {
   bool exact_hessian_;
   const ScaleFactors* scaling_;
   StopToken stop_;
+  const NlpMultipliers* start_;
   bool stopped_ = false;
   Eigen::VectorXd variable_scale_, physical_z_;
   Eigen::VectorXd final_z_, final_z_lower_, final_z_upper_, final_lambda_;

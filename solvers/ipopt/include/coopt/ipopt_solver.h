@@ -10,6 +10,9 @@
 //     thread) ends the solve at Ipopt's next iteration with kInterrupted and the last iterate.
 //  3. An option Ipopt rejects (unknown name, wrong type or value) ends the solve with
 //     kInvalidOption and a message naming the option; it never throws.
+//  4. Multipliers to start from (coopt/nlp_multipliers.h) turn on Ipopt's
+//     warm_start_init_point with small pushes off the bounds (a raw option still wins);
+//     they are only worth giving with a primal point near the optimum they belong to.
 #pragma once
 
 #include <string>
@@ -18,6 +21,7 @@
 
 #include "coopt/ipopt_options.h"
 #include "coopt/nlp.h"
+#include "coopt/nlp_multipliers.h"
 #include "coopt/solver_stats.h"
 #include "coopt/stop_token.h"
 
@@ -36,7 +40,9 @@ struct SolverResult : SolverStats {
 class IpoptSolver {
  public:
   explicit IpoptSolver(IpoptOptions options = {});
-  SolverResult solve(Nlp& nlp, const StopToken& stop = {}) const;
+  /// duals: multipliers to begin with, at nlp.initialPoint() (they must fit the NLP:
+  /// NlpMultipliers::fits, else kInvalidOption); null: Ipopt's own start of the duals.
+  SolverResult solve(Nlp& nlp, const StopToken& stop = {}, const NlpMultipliers* duals = nullptr) const;
 
  private:
   IpoptOptions options_;
