@@ -7,6 +7,7 @@ coopt_add_library(coopt_study study SOURCES
   src/input_switches.cpp
   src/mesh_ladder.cpp
   src/mesh_refinement.cpp
+  src/multipliers.cpp
   src/multistart.cpp
   src/optimum_clusters.cpp
   src/pareto.cpp

@@ -1,6 +1,7 @@
 // Warm starts (coopt/study/solve.h, WarmStartKind): from a nearby optimum the barrier starts
 // small and stays on its branch, checked against an independent cold solve; a failed warm
-// start falls back to the problem's guess and says so; a guess is left a guess.
+// start falls back to the problem's guess and says so; a guess is left a guess. The
+// optimum's multipliers start the duals too, on its own layout only.
 #include "coopt/study/solve.h"
 
 #include <cmath>
@@ -79,6 +80,81 @@ TEST(WarmStart, AGuessIsStartedAsAnyGuess) {
   EXPECT_FALSE(r.start.near_optimum);
   o.ipopt.raw.emplace_back("mu_init", "0.1");
   EXPECT_EQ(solve(p, o).solver.iterations, r.solver.iterations);
+}
+
+SolveOptions warmFrom(const SolveReport& r, SolveOptions o) {
+  o.warm_start = r.trajectory;
+  o.warm_multipliers = r.multipliers;
+  o.warm_start_kind = WarmStartKind::kNearbyOptimum;
+  return o;
+}
+
+// Issue 21: the bat re-solved from its own optimum with its own multipliers is already
+// there: Ipopt finds the start optimal (measured: 0 iterations; at most 3 allowed) and ends
+// at the optimum the cold solve found, where the primal point alone takes longer.
+TEST(WarmStart, TheBatFromItsOwnOptimumAndMultipliersConvergesInAFewIterations) {
+  const TrajectoryProblem p = bat_perch::makeProblem();
+  const SolveReport cold = solve(p, SolveOptions{});
+  ASSERT_TRUE(cold.good());
+  ASSERT_TRUE(cold.multipliers);
+  const SolveReport warm = solve(p, warmFrom(cold, {}));
+  ASSERT_TRUE(warm.good()) << warm.solver.message;
+  EXPECT_TRUE(warm.start.with_multipliers);
+  EXPECT_FALSE(warm.start.multipliers_unused);
+  EXPECT_FALSE(warm.start.fell_back);
+  EXPECT_LE(warm.solver.iterations, 3);
+  EXPECT_LT(warm.solver.iterations, cold.solver.iterations);
+  EXPECT_NEAR(warm.trajectory.duration() / cold.trajectory.duration(), 1.0, 1e-9);
+  EXPECT_NEAR(warm.solver.objective / cold.solver.objective, 1.0, 1e-9);
+  // Without them the same point takes longer: the duals are what is saved.
+  SolveOptions primal_only = warmFrom(cold, {});
+  primal_only.warm_multipliers.reset();
+  const SolveReport primal = solve(p, primal_only);
+  ASSERT_TRUE(primal.solver.converged());
+  EXPECT_FALSE(primal.start.with_multipliers);
+  EXPECT_LT(warm.solver.iterations, primal.solver.iterations);
+}
+
+// Multipliers of 21 knots index no row of 31 knots' NLP: not given to Ipopt (the solve is
+// the primal-only warm start's, to the bit) and the report says they went unused.
+TEST(WarmStart, MultipliersOfAnotherMeshAreNotUsedAndTheReportSaysSo) {
+  const TrajectoryProblem p = mass_rail::makeProblem();
+  const SolveReport coarse = solve(p, withKnots(p, 21));
+  ASSERT_TRUE(coarse.good());
+  const SolveReport with = solve(p, warmFrom(coarse, withKnots(p, 31)));
+  SolveOptions primal_only = warmFrom(coarse, withKnots(p, 31));
+  primal_only.warm_multipliers.reset();
+  const SolveReport without = solve(p, primal_only);
+  ASSERT_TRUE(with.good());
+  EXPECT_TRUE(with.start.near_optimum);
+  EXPECT_FALSE(with.start.with_multipliers);
+  EXPECT_TRUE(with.start.multipliers_unused);
+  EXPECT_FALSE(without.start.multipliers_unused);
+  EXPECT_EQ(with.solver.iterations, without.solver.iterations);
+  EXPECT_EQ(with.solver.objective, without.solver.objective);
+  // A guess is no optimum: its multipliers are not used either.
+  SolveOptions guess = warmFrom(coarse, withKnots(p, 21));
+  guess.warm_start_kind = WarmStartKind::kGuess;
+  const SolveReport g = solve(p, guess);
+  EXPECT_FALSE(g.start.with_multipliers);
+  EXPECT_TRUE(g.start.multipliers_unused);
+}
+
+// A warm start with multipliers that fails is solved again from the guess, without them,
+// and the report says what the failed attempt had.
+TEST(WarmStart, AFailedWarmStartWithMultipliersFallsBackAndSaysSo) {
+  const TrajectoryProblem p = mass_rail::makeProblem();
+  const SolveReport first = solve(p, SolveOptions{});
+  ASSERT_TRUE(first.good());
+  SolveOptions o = warmFrom(first, {});
+  auto edited = p;
+  edited.param_bounds.lower(0) *= 1.5;  // a neighbour the optimum is not already the answer of
+  o.ipopt.max_iterations = 1;
+  const SolveReport r = solve(edited, o);
+  EXPECT_TRUE(r.start.fell_back);
+  EXPECT_TRUE(r.start.with_multipliers);  // the failed attempt's
+  EXPECT_EQ(r.start.warm_iterations, 1);
+  EXPECT_EQ(r.start.warm_status, SolverStatus::kMaximumIterationsExceeded);
 }
 
 }  // namespace

@@ -132,6 +132,7 @@ SolveReport solvePass(const SolveSetup& pass, const RefinementOptions& options, 
   if (report.solver.status == SolverStatus::kInterrupted) return report;
   SolveSetup cold = pass;
   cold.options.warm_start.reset();
+  cold.options.warm_multipliers.reset();
   SolveReport again = solve(cold);
   record.restarted = true;
   record.wall_time += again.solver.wall_time;
@@ -191,6 +192,7 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
     pass = setup;
     pass.options.warm_start = report.trajectory;  // resampled onto the new mesh
     pass.options.warm_start_kind = WarmStartKind::kNearbyOptimum;
+    pass.options.warm_multipliers.reset();  // of the mesh before: not this one's rows
   }
   report.refinement = std::move(passes);
   return report;

@@ -30,6 +30,7 @@ std::vector<StartResult> InProcessExecutor::run(const std::vector<StartPlan>& st
     StartResult r{plan, std::nullopt, nullptr, "", ""};
     SolveSetup s = setup_;
     try {
+      s.options.warm_multipliers.reset();  // a random start is a guess: no optimum's duals
       s.options.warm_start = randomGuess(s.problem, knots > 0 ? knots : s.problem.defaults.knots, plan.seed);
       auto report = std::make_shared<const SolveReport>(solve(s));
       r.run = summarize(*report);

@@ -93,10 +93,21 @@ SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& opti
   if (options.warm_start) nlp.setInitialGuess(*options.warm_start);
   const Eigen::VectorXd z0 = checkStartIsFinite(nlp, problem.name, options.warm_start.has_value());
   SolveReport r;
+  const NlpLayout layout{problem.name, nlp.numVariables(), nlp.numConstraints(), nlp.options()};
+  // Duals belong with their optimum's point, and only on its own rows and columns.
+  const NlpMultipliers* duals = nullptr;
+  if (options.warm_multipliers) {
+    const SolutionMultipliers& given = *options.warm_multipliers;
+    if (options.warm_start && options.warm_start_kind == WarmStartKind::kNearbyOptimum &&
+        sameLayout(given.layout, layout) && given.values.fits(layout.variables, layout.constraints))
+      duals = &given.values;
+    r.start.with_multipliers = duals != nullptr;
+    r.start.multipliers_unused = duals == nullptr;
+  }
   if (options.check_derivatives)
     r.derivatives_at_start = checkDerivatives(nlp, z0, 1.0, checkMultipliers(nlp.numConstraints()), options.derivative_check);
 
-  const SolverResult result = IpoptSolver(options.ipopt).solve(nlp, options.stop);
+  const SolverResult result = IpoptSolver(options.ipopt).solve(nlp, options.stop, duals);
   r.problem = identityOf(problem);
   r.options = nlp.options();
   r.solver = result;  // the statistics only
@@ -108,6 +119,8 @@ SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& opti
         checkDerivatives(nlp, result.z, 1.0, result.constraint_multipliers, options.derivative_check);
   r.trajectory = nlp.trajectory(z);
   r.param_spread = nlp.paramSpread(z);
+  r.multipliers = SolutionMultipliers{
+      layout, {result.constraint_multipliers, result.lower_bound_multipliers, result.upper_bound_multipliers}};
   if (result.converged()) {
     r.sensitivities = designSensitivities(
         problem, nlp, z, {result.constraint_multipliers, result.lower_bound_multipliers, result.upper_bound_multipliers});
@@ -152,8 +165,11 @@ SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options)
     return r;
   SolveOptions cold = options;
   cold.warm_start.reset();
+  cold.warm_multipliers.reset();
   SolveReport again = solveOnce(problem, cold);
   again.start.fell_back = true;
+  again.start.with_multipliers = r.start.with_multipliers;
+  again.start.multipliers_unused = r.start.multipliers_unused;
   again.start.warm_status = r.solver.status;
   again.start.warm_iterations = r.solver.iterations;
   again.start.warm_wall_time = r.solver.wall_time;

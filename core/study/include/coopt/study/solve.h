@@ -22,7 +22,8 @@
 //     for any failure. The caller owns signals; this library installs no handler.
 //  4. It writes nothing and prints nothing; coopt/io/solution_files.h writes the report.
 //  5. A warm start from an earlier optimum should say so (WarmStartKind::kNearbyOptimum);
-//     left a guess, Ipopt treats it as one.
+//     left a guess, Ipopt treats it as one. Its multipliers (warm_multipliers) are used
+//     only on the same layout (coopt/study/multipliers.h): another mesh's are left out.
 #pragma once
 
 #include <optional>
@@ -58,6 +59,10 @@ struct SolveOptions {
   std::optional<Trajectory> warm_start;
   /// What warm_start is (see WarmStartKind).
   WarmStartKind warm_start_kind = WarmStartKind::kGuess;
+  /// The nearby optimum's multipliers (SolveReport::multipliers): with a kNearbyOptimum
+  /// warm start of the same layout they start Ipopt's duals too; otherwise they are not
+  /// used and SolveReport::start says so.
+  std::optional<SolutionMultipliers> warm_multipliers;
   /// Ipopt's mu_init from a nearby optimum (an mu_init among ipopt.raw wins).
   double warm_mu_init = 1e-7;
   /// Check every derivative of the NLP against finite differences where the solve starts and

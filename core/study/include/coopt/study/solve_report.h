@@ -27,6 +27,7 @@
 #include "coopt/solver_stats.h"
 #include "coopt/study/constraint_junctions.h"
 #include "coopt/study/input_switches.h"
+#include "coopt/study/multipliers.h"
 #include "coopt/trajectory.h"
 #include "coopt/trajectory_problem.h"
 
@@ -87,6 +88,12 @@ struct RefinementPass {
 struct StartRecord {
   bool warm = false;          ///< from the given warm start (else the problem's guess)
   bool near_optimum = false;  ///< as a nearby optimum: Ipopt's barrier started small
+  /// The nearby optimum's multipliers started Ipopt's duals too (the failed attempt's, if
+  /// fell_back: the solve again from the guess has none).
+  bool with_multipliers = false;
+  /// Multipliers were given but not used: of another layout (another mesh, say), or with a
+  /// start that is no nearby optimum. The duals started as Ipopt starts them.
+  bool multipliers_unused = false;
   /// The nearby start failed and this is the solve again from the problem's guess; the
   /// failed attempt's status, iterations and seconds follow.
   bool fell_back = false;
@@ -102,6 +109,9 @@ struct SolveReport {
   StartRecord start;
   Trajectory trajectory;         ///< SI; t from 0; a row per node; empty if the solver stopped before iterating
   Eigen::VectorXd param_spread;  ///< max - min of each alpha copy over the knots (augmented formulation)
+  /// Ipopt's multipliers at the returned point, with the layout they index (to warm-start
+  /// a solve of the same layout: SolveOptions::warm_multipliers); none before an iterate.
+  std::optional<SolutionMultipliers> multipliers;
   /// What each design bound and model constant is worth at the optimum
   /// (coopt/design_sensitivity.h); empty unless the solve converged.
   std::vector<ParameterSensitivity> sensitivities;
