@@ -118,6 +118,27 @@ json costTermsJson(const SolveReport& s) {
   return out;
 }
 
+// Ipopt's multipliers at the returned point and the layout they index
+// (coopt/study/multipliers.h), to warm-start a solve of the same layout (--init).
+json multipliersJson(const study::SolutionMultipliers& m) {
+  const CollocationOptions& c = m.layout.collocation;
+  return {{"layout",
+           {{"variables", m.layout.variables},
+            {"constraints", m.layout.constraints},
+            {"knots", c.knots},
+            {"transcription", toString(c.transcription)},
+            {"formulation", toString(c.formulation)},
+            {"time_steps", toString(c.time_steps)},
+            {"quadrature", toString(c.quadrature)},
+            {"bound_midpoints", c.bound_midpoints},
+            {"mesh", c.mesh}}},
+          {"convention", "the NLP's order and units, unscaled: grad F + J^T constraints - lower_bounds + "
+                         "upper_bounds = 0, lower_bounds and upper_bounds >= 0"},
+          {"constraints", vec(m.values.constraints)},
+          {"lower_bounds", vec(m.values.lower)},
+          {"upper_bounds", vec(m.values.upper)}};
+}
+
 json toJson(const SolveReport& s) {
   json j;
   j["problem"] = s.problem.name;
@@ -160,7 +181,11 @@ json toJson(const SolveReport& s) {
     }
     j["refinement"] = passes;
   }
-  j["start"] = {{"warm", s.start.warm}, {"near_optimum", s.start.near_optimum}, {"fell_back", s.start.fell_back}};
+  j["start"] = {{"warm", s.start.warm},
+                {"near_optimum", s.start.near_optimum},
+                {"with_multipliers", s.start.with_multipliers},
+                {"multipliers_unused", s.start.multipliers_unused},
+                {"fell_back", s.start.fell_back}};
   if (s.start.fell_back)
     j["start"].update({{"warm_status", statusName(s.start.warm_status)},
                        {"warm_iterations", s.start.warm_iterations},
@@ -204,6 +229,7 @@ json toJson(const SolveReport& s) {
                          {"x", rows(s.verification.sample_x)},
                          {"x_collocation", rows(s.verification.sample_x_collocation)},
                          {"u", rows(s.verification.sample_u)}};
+  if (s.multipliers) j["multipliers"] = multipliersJson(*s.multipliers);
   if (!s.frames.empty()) j["drawing"] = {{"frames", frames(s.frames)}};
   if (!s.violations.empty() || !s.first_non_finite.empty()) {
     json v = json::array();

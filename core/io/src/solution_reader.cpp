@@ -54,18 +54,56 @@ void expectNames(const json& j, const char* key, const std::vector<std::string>&
       refuse(path, std::string(key) + "[" + std::to_string(i) + "] is not \"" + names[i] + "\"");
 }
 
-}  // namespace
-
-Trajectory readSolutionTrajectory(const std::string& path, const TrajectoryProblem& problem) {
+std::string fileText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) refuse(path, "cannot be read");
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  return parseSolutionTrajectory(buffer.str(), path, problem);
+  return buffer.str();
 }
 
-Trajectory parseSolutionTrajectory(const std::string& text, const std::string& path,
-                                   const TrajectoryProblem& problem) {
+int count(const json& v, const std::string& what, const std::string& path) {
+  const double d = number(v, what, path);
+  if (d < 0.0 || d > 1e9 || d != std::floor(d)) refuse(path, what + " is not a count");
+  return static_cast<int>(d);
+}
+
+std::string text(const json& v, const std::string& what, const std::string& path) {
+  if (!v.is_string()) refuse(path, what + " is not a string");
+  return v.get<std::string>();
+}
+
+// The "multipliers" section (solution_files.cpp writes it): the layout, then a multiplier
+// per constraint and two per variable.
+study::SolutionMultipliers multipliersOf(const json& m, const std::string& path, const TrajectoryProblem& problem) {
+  const json& l = field(m, "layout", path);
+  study::NlpLayout layout;
+  layout.problem = problem.name;
+  layout.variables = count(field(l, "variables", path), "multipliers.layout.variables", path);
+  layout.constraints = count(field(l, "constraints", path), "multipliers.layout.constraints", path);
+  CollocationOptions& c = layout.collocation;
+  c.knots = count(field(l, "knots", path), "multipliers.layout.knots", path);
+  try {
+    c.transcription = parseTranscription(text(field(l, "transcription", path), "multipliers.layout.transcription", path));
+    c.formulation = parseFormulation(text(field(l, "formulation", path), "multipliers.layout.formulation", path));
+    c.time_steps = parseTimeSteps(text(field(l, "time_steps", path), "multipliers.layout.time_steps", path));
+    c.quadrature = parseQuadrature(text(field(l, "quadrature", path), "multipliers.layout.quadrature", path));
+  } catch (const std::invalid_argument& e) {
+    refuse(path, std::string("multipliers.layout: ") + e.what());
+  }
+  const json& midpoints = field(l, "bound_midpoints", path);
+  if (!midpoints.is_boolean()) refuse(path, "multipliers.layout.bound_midpoints is not true or false");
+  c.bound_midpoints = midpoints.get<bool>();
+  const Eigen::VectorXd mesh = vector(field(l, "mesh", path), -1, "multipliers.layout.mesh", path);
+  c.mesh.assign(mesh.data(), mesh.data() + mesh.size());
+  study::SolutionMultipliers out{layout, {}};
+  out.values.constraints = vector(field(m, "constraints", path), layout.constraints, "multipliers.constraints", path);
+  out.values.lower = vector(field(m, "lower_bounds", path), layout.variables, "multipliers.lower_bounds", path);
+  out.values.upper = vector(field(m, "upper_bounds", path), layout.variables, "multipliers.upper_bounds", path);
+  return out;
+}
+
+json parsed(const std::string& text, const std::string& path) {
   json j;
   try {
     j = json::parse(text);
@@ -74,6 +112,10 @@ Trajectory parseSolutionTrajectory(const std::string& text, const std::string& p
   } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
     refuse(path, std::string("is not usable JSON (") + e.what() + ")");
   }
+  return j;
+}
+
+Trajectory trajectoryOf(const json& j, const std::string& path, const TrajectoryProblem& problem) {
   const json& name = field(j, "problem", path);
   if (!name.is_string()) refuse(path, "\"problem\" is not a string");
   if (name.get<std::string>() != problem.name)
@@ -103,6 +145,28 @@ Trajectory parseSolutionTrajectory(const std::string& text, const std::string& p
   }
   tr.p = vector(field(j, "params", path), plant.numParams(), "params", path);
   return tr;
+}
+
+}  // namespace
+
+Trajectory readSolutionTrajectory(const std::string& path, const TrajectoryProblem& problem) {
+  return parseSolutionTrajectory(fileText(path), path, problem);
+}
+
+Trajectory parseSolutionTrajectory(const std::string& text, const std::string& path,
+                                   const TrajectoryProblem& problem) {
+  return trajectoryOf(parsed(text, path), path, problem);
+}
+
+study::WarmPoint readSolution(const std::string& path, const TrajectoryProblem& problem) {
+  return parseSolution(fileText(path), path, problem);
+}
+
+study::WarmPoint parseSolution(const std::string& text, const std::string& path, const TrajectoryProblem& problem) {
+  const json j = parsed(text, path);
+  study::WarmPoint w{trajectoryOf(j, path, problem), std::nullopt};
+  if (j.contains("multipliers")) w.multipliers = multipliersOf(j.at("multipliers"), path, problem);
+  return w;
 }
 
 }  // namespace coopt::io

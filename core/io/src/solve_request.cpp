@@ -70,11 +70,16 @@ study::SolveSetup prepareSolve(const ProblemRegistry& registry, const SolveReque
   if (a.bound_midpoints) c.bound_midpoints = true;
   s.options.collocation = c;
   for (const std::string& r : a.raw) s.options.ipopt.raw.push_back(parseRawOption(r));
-  if (!a.init.empty()) s.options.warm_start = readSolutionTrajectory(a.init, s.problem);
-  if (!a.init_document.empty())
-    s.options.warm_start = parseSolutionTrajectory(a.init_document, "the warm start", s.problem);
-  // A solution file is an optimum, of this problem or a near one (study::WarmStartKind).
-  if (s.options.warm_start) s.options.warm_start_kind = study::WarmStartKind::kNearbyOptimum;
+  std::optional<study::WarmPoint> saved;
+  if (!a.init.empty()) saved = readSolution(a.init, s.problem);
+  if (!a.init_document.empty()) saved = parseSolution(a.init_document, "the warm start", s.problem);
+  // A solution file is an optimum, of this problem or a near one (study::WarmStartKind),
+  // with its multipliers (used if the solve has their layout).
+  if (saved) {
+    s.options.warm_start = saved->trajectory;
+    s.options.warm_multipliers = saved->multipliers;
+    s.options.warm_start_kind = study::WarmStartKind::kNearbyOptimum;
+  }
   if (a.refine < 0.0 || !std::isfinite(a.refine))
     throw std::invalid_argument("--refine " + std::to_string(a.refine) + ": the tolerance must be a positive number");
   if (a.refine_max_passes < 1 || a.refine_max_intervals < 1)

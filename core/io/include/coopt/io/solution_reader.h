@@ -7,10 +7,14 @@
 //     reinterpreted.
 //  2. Its rows are nodes of whatever transcription and mesh wrote it; DesignCollocation's
 //     setInitialGuess resamples them onto the new mesh.
+//  3. Its multipliers ("multipliers", with the layout they index) are read too; a file
+//     written before they were saved has none. Whether they fit is the solve's to decide
+//     (coopt/study/multipliers.h): another mesh's are not used.
 #pragma once
 
 #include <string>
 
+#include "coopt/study/warm_point.h"
 #include "coopt/trajectory.h"
 #include "coopt/trajectory_problem.h"
 
@@ -24,5 +28,10 @@ Trajectory readSolutionTrajectory(const std::string& path, const TrajectoryProbl
 /// The same from the file's text; `source` names it in messages.
 Trajectory parseSolutionTrajectory(const std::string& text, const std::string& source,
                                    const TrajectoryProblem& problem);
+
+/// The trajectory and the multipliers, if the file has them; throws as above, and for a
+/// malformed "multipliers" section.
+study::WarmPoint readSolution(const std::string& path, const TrajectoryProblem& problem);
+study::WarmPoint parseSolution(const std::string& text, const std::string& source, const TrajectoryProblem& problem);
 
 }  // namespace coopt::io
