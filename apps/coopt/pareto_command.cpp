@@ -89,7 +89,7 @@ int runPareto(const ProblemRegistry& registry, const SolveArgs& given, const Par
       const StudyPoint zero{0, PointResult::kNaN, {}, -1};
       if (const std::optional<io::RunOutcome> o = finishedPoint(study.out, zero, "epsilon"); o && o->run.good()) {
         anchor = study::keptParetoAnchor(
-            measure, keptRow(zero, *o), io::readSolutionTrajectory(pointDirectory(study.out, 0) + "/solution.json", problem));
+            measure, keptRow(zero, *o), io::readSolution(pointDirectory(study.out, 0) + "/solution.json", problem));
         anchor_kept = true;
       }
     }

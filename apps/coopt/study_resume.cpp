@@ -34,6 +34,8 @@ std::optional<io::RunOutcome> finishedPoint(const std::string& directory, const 
       return std::nullopt;
     if (!std::isnan(point.value) && labelOf(o, value_label) != io::exactText(point.value)) return std::nullopt;
     if (o.run.good() && !fs::exists(fs::path(dir) / "solution.json")) return std::nullopt;
+    // A converged point the next starts from, verified or not: its iterate must be there too.
+    if (o.run.solver.converged() && !o.run.good() && !fs::exists(fs::path(dir) / "failed.json")) return std::nullopt;
     std::stoi(labelOf(o, "warm_from"));  // throws if it is not there
     return o;
   } catch (const std::exception&) {  // unreadable or incomplete: solve it again
@@ -61,8 +63,13 @@ study::FinishedPoints finishedPoints(const std::string& directory, const std::ve
     if (complete) complete(row);
     finished.rows[point.index] = row;
   }
-  finished.solution = [directory, problem](int index) {
-    return io::readSolutionTrajectory(pointDirectory(directory, index) + "/solution.json", problem);
+  // A verified point's solution is solution.json; a converged one that failed its
+  // verification wrote its iterate to failed.json (point_files.cpp), and that is still the
+  // optimum the next point starts from.
+  finished.solution = [directory, problem, rows = finished.rows](int index) {
+    const auto row = rows.find(index);
+    const bool verified = row == rows.end() || row->second.verified();
+    return io::readSolution(pointDirectory(directory, index) + (verified ? "/solution.json" : "/failed.json"), problem);
   };
   return finished;
 }

@@ -68,8 +68,10 @@ TEST(Interrupt, AStoppedSweepResumesToTheUninterruptedRows) {
   int asked_for = -1;
   // Point 1 started from point 0's solution; to reproduce the uninterrupted point 2 exactly,
   // its start must be point 1's solution as the uninterrupted run had it.
-  Trajectory point0 = solve(pointSetup(setup, cut.points[0], nullptr)).trajectory;
-  Trajectory point1 = solve(pointSetup(setup, cut.points[1], &point0)).trajectory;
+  const SolveReport report0 = solve(pointSetup(setup, cut.points[0], nullptr));
+  const WarmPoint point0{report0.trajectory, report0.multipliers};
+  const SolveReport report1 = solve(pointSetup(setup, cut.points[1], &point0));
+  const WarmPoint point1{report1.trajectory, report1.multipliers};
   finished.solution = [&](int index) {
     asked_for = index;
     return index == 1 ? point1 : point0;
@@ -78,7 +80,7 @@ TEST(Interrupt, AStoppedSweepResumesToTheUninterruptedRows) {
   const SweepResult resumed = sweep(setup, spec, resumer, finished);
   EXPECT_EQ(resumer.kept_points, 2);
   EXPECT_EQ(resumer.solved_points, 1);
-  EXPECT_EQ(asked_for, 1);  // the last verified point before the first one solved
+  EXPECT_EQ(asked_for, 1);  // the last converged point before the first one solved
   ASSERT_EQ(resumed.results.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(resumed.results[i].run.solver.objective, whole.results[i].run.solver.objective) << i;

@@ -15,18 +15,18 @@ void checkPoints(const SolveSetup& study, const std::vector<StudyPoint>& points)
 }
 
 std::vector<PointResult> solveInSequence(const SolveSetup& study, const std::vector<StudyPoint>& points,
-                                         const Trajectory* start, int start_index, ContinuationObserver& observer,
+                                         const WarmPoint* start, int start_index, ContinuationObserver& observer,
                                          const FinishedPoints& finished) {
   std::vector<PointResult> results;
-  Trajectory last_verified;
+  WarmPoint last_converged;
   int last_index = start ? start_index : -1;
-  bool loaded = true;  // last_verified holds point last_index's solution (else it is still on disk)
-  if (start) last_verified = *start;
+  bool loaded = true;  // last_converged holds point last_index's solution (else it is still on disk)
+  if (start) last_converged = *start;
   for (const StudyPoint& point : points) {
     const auto done = finished.rows.find(point.index);
     if (done != finished.rows.end()) {
       observer.kept(point, done->second);
-      if (done->second.verified()) {
+      if (done->second.converged()) {
         last_index = point.index;
         loaded = false;
       }
@@ -35,13 +35,13 @@ std::vector<PointResult> solveInSequence(const SolveSetup& study, const std::vec
     }
     if (study.options.stop.stopRequested()) break;
     if (!loaded) {
-      last_verified = finished.solution(last_index);
+      last_converged = finished.solution(last_index);
       loaded = true;
     }
     PointResult result;
     SolveReport report;
     try {
-      report = solve(pointSetup(study, point, last_index >= 0 ? &last_verified : nullptr));
+      report = solve(pointSetup(study, point, last_index >= 0 ? &last_converged : nullptr));
     } catch (const std::invalid_argument& e) {
       // A warm start the dynamics cannot evaluate, say: this point fails, the study goes on.
       result.index = point.index;
@@ -58,8 +58,11 @@ std::vector<PointResult> solveInSequence(const SolveSetup& study, const std::vec
     if (report.solver.status == SolverStatus::kInvalidOption) throw std::invalid_argument(report.solver.message);
     result = pointResult(point, report, last_index);
     observer.solved(point, report, result);
-    if (result.verified()) {
-      last_verified = report.trajectory;
+    // Verified or not, a converged point is the optimum nearest the next: on the bat's sweep
+    // of alpha_m most points converge but cross a bound between the knots, and starting
+    // each from the last verified one (the first) took 18 to 52 iterations a point.
+    if (result.converged()) {
+      last_converged = {report.trajectory, report.multipliers};
       last_index = point.index;
     }
     results.push_back(result);

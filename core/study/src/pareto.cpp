@@ -41,12 +41,13 @@ ParetoAnchor solveParetoAnchor(const SolveSetup& setup, const ParetoMeasure& mea
   return a;
 }
 
-ParetoAnchor keptParetoAnchor(const ParetoMeasure& measure, const PointResult& row, Trajectory solution) {
+ParetoAnchor keptParetoAnchor(const ParetoMeasure& measure, const PointResult& row, WarmPoint solution) {
   ParetoAnchor a;
   a.report.problem = row.run.problem;
   a.report.solver = row.run.solver;
   a.report.verified = row.run.verified;
-  a.report.trajectory = std::move(solution);
+  a.report.trajectory = std::move(solution.trajectory);
+  a.report.multipliers = std::move(solution.multipliers);
   a.row.result = row;
   a.start = measureValue(measure, row.run);
   a.row.result.value = a.row.f2 = a.start;
@@ -58,8 +59,9 @@ std::vector<ParetoRow> solveParetoFront(const SolveSetup& setup, const ParetoMea
                                         ContinuationObserver& observer, const FinishedPoints& finished) {
   if (points.empty() || points.front().index != 0) throw std::invalid_argument("a front's points start with point 0");
   MeasureRecorder recorder(measure, observer);
-  const std::vector<PointResult> results = solveInSequence(
-      setup, std::vector<StudyPoint>(points.begin() + 1, points.end()), &anchor.report.trajectory, 0, recorder, finished);
+  const WarmPoint start{anchor.report.trajectory, anchor.report.multipliers};
+  const std::vector<PointResult> results =
+      solveInSequence(setup, std::vector<StudyPoint>(points.begin() + 1, points.end()), &start, 0, recorder, finished);
   std::vector<ParetoRow> rows{anchor.row};
   for (const PointResult& r : results) rows.push_back({r, recorder.f2(r.index), false});
   markDominated(rows);

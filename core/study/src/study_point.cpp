@@ -2,11 +2,12 @@
 
 namespace coopt::study {
 
-SolveSetup pointSetup(const SolveSetup& study, const StudyPoint& point, const Trajectory* warm_start) {
+SolveSetup pointSetup(const SolveSetup& study, const StudyPoint& point, const WarmPoint* warm_start) {
   SolveSetup s = study;
   apply(point.edits, s);
   if (warm_start) {  // a neighbouring point's optimum
-    s.options.warm_start = *warm_start;
+    s.options.warm_start = warm_start->trajectory;
+    s.options.warm_multipliers = warm_start->multipliers;
     s.options.warm_start_kind = WarmStartKind::kNearbyOptimum;
   }
   return s;

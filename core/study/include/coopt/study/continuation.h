@@ -1,5 +1,7 @@
 // coopt/study/continuation.h: solving a study's points in sequence, each warm-started from
-// the last verified point before it (a failed point is skipped over, not started from).
+// the last converged point before it, with its trajectory and multipliers (a point that did
+// not converge is skipped over, not started from; one that converged but failed its
+// verification, say a bound crossed between the knots, is still the nearest optimum).
 // Progress and results go to an observer the caller passes: the command line's prints a
 // line and writes each point's files; nothing here prints or writes.
 //
@@ -53,10 +55,10 @@ class ForwardingObserver : public ContinuationObserver {
 void checkPoints(const SolveSetup& study, const std::vector<StudyPoint>& points);
 
 /// The points an earlier, interrupted run of the study finished: their rows as it wrote them,
-/// and the saved solution of a verified one (read when a later point starts from it).
+/// and the saved solution of a converged one (read when a later point starts from it).
 struct FinishedPoints {
   std::map<int, PointResult> rows;  ///< by point index
-  std::function<Trajectory(int index)> solution;
+  std::function<WarmPoint(int index)> solution;
 };
 
 /// Solves `points` in order. The first starts from `start` (the solution of point
@@ -64,7 +66,7 @@ struct FinishedPoints {
 /// Ipopt refuses an option (bad input, the same for every point, found on the first).
 /// Interrupted, it returns the rows up to the interrupted point's (see the file comment).
 std::vector<PointResult> solveInSequence(const SolveSetup& study, const std::vector<StudyPoint>& points,
-                                         const Trajectory* start, int start_index, ContinuationObserver& observer,
+                                         const WarmPoint* start, int start_index, ContinuationObserver& observer,
                                          const FinishedPoints& finished = {});
 
 /// True unless every point has a row that ended by itself (none interrupted or missing).

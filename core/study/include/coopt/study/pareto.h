@@ -36,6 +36,6 @@ std::vector<ParetoRow> solveParetoFront(const SolveSetup& setup, const ParetoMea
 
 /// The anchor of a resumed front from what its first run kept: point 0's row and its saved
 /// solution (a verified point 0 only).
-ParetoAnchor keptParetoAnchor(const ParetoMeasure& measure, const PointResult& row, Trajectory solution);
+ParetoAnchor keptParetoAnchor(const ParetoMeasure& measure, const PointResult& row, WarmPoint solution);
 
 }  // namespace coopt::study

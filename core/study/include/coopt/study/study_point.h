@@ -9,6 +9,7 @@
 
 #include "coopt/study/problem_edit.h"
 #include "coopt/study/solve_report.h"
+#include "coopt/study/warm_point.h"
 
 namespace coopt::study {
 
@@ -32,9 +33,10 @@ struct PointResult {
   bool verified() const { return run.good(); }
 };
 
-/// The study's setup with the point's edits applied (and its warm start, if given).
-/// Throws std::invalid_argument for an edit that does not apply.
-SolveSetup pointSetup(const SolveSetup& study, const StudyPoint& point, const Trajectory* warm_start);
+/// The study's setup with the point's edits applied (and its warm start, if given: a
+/// neighbour's optimum, with its multipliers if it has them). Throws std::invalid_argument
+/// for an edit that does not apply.
+SolveSetup pointSetup(const SolveSetup& study, const StudyPoint& point, const WarmPoint* warm_start);
 
 /// The table row of a point from its report (the sensitivity is left to the study, which
 /// knows the parameter it varies).
