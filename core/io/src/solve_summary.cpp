@@ -183,14 +183,14 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
       out << "junction      " << c.what << (c.entering ? " reaches its bound" : " leaves its bound") << " at t = "
           << format("%.6g", c.time) << " s\n";
   }
-  const char* duals = r.start.with_multipliers     ? " with its multipliers"
-                      : r.start.multipliers_unused ? " (its multipliers not used: another mesh or layout)"
+  const char* duals = r.start.with_multipliers     ? ", with its multipliers"
+                      : r.start.multipliers_unused ? ", its multipliers not used (another mesh or layout)"
                                                    : "";
   if (r.start.fell_back)
-    out << "start         the warm start" << duals << " failed (" << statusName(r.start.warm_status) << ", "
+    out << "start         the warm start" << (r.start.with_multipliers ? " with its multipliers" : "") << " failed (" << statusName(r.start.warm_status) << ", "
         << r.start.warm_iterations << " iterations); solved again from the problem's guess\n";
   else if (r.start.near_optimum)
-    out << "start         warm, from an earlier optimum" << duals << " (a small barrier parameter)\n";
+    out << "start         warm, from an earlier optimum (a small barrier parameter)" << duals << "\n";
   else if (r.start.warm)
     out << "start         from the given guess\n";
   out << "status        " << statusName(solver.status) << ": " << solver.message << "\n";
