@@ -97,7 +97,11 @@ foreach(kind multistart sweep pareto)
   add_test(NAME cli.resume_${kind} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/resume_test.sh ${kind}
            $<TARGET_FILE:coopt> ${CMAKE_CURRENT_BINARY_DIR}/resume_${kind})
 endforeach()
-set_tests_properties(cli.interrupt cli.resume_multistart cli.resume_sweep cli.resume_pareto PROPERTIES TIMEOUT 600)
+# A resumed sweep starting from a converged but unverified point's failed.json and multipliers.
+add_test(NAME cli.resume_unverified COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/resume_unverified_test.sh
+         $<TARGET_FILE:coopt> ${CMAKE_CURRENT_BINARY_DIR}/resume_unverified)
+set_tests_properties(cli.interrupt cli.resume_multistart cli.resume_sweep cli.resume_pareto cli.resume_unverified
+                     PROPERTIES TIMEOUT 600)
 
 # The Python package (apps/python): each tests/python/test_*.py a test, by pytest with the
 # figures' python3, the built package first on its path, compared with this build's coopt.
@@ -123,6 +127,6 @@ if(COOPT_BUILD_PYTHON)
 endif()
 
 set_tests_properties(cli.runs cli.studies cli.failures cli.plugins cli.terms cli.multistart cli.interrupt cli.resume_multistart
-                     cli.resume_sweep cli.resume_pareto PROPERTIES LABELS cli)
+                     cli.resume_sweep cli.resume_pareto cli.resume_unverified PROPERTIES LABELS cli)
 set_tests_properties(examples.solve_program PROPERTIES LABELS example)
 set_tests_properties(cli.plot PROPERTIES LABELS "cli;figures")
