@@ -47,6 +47,7 @@ double median(std::vector<double> v) {
 struct SolveSplit {
   int iterations = 0;
   double objective = 0.0, wall = 0.0;
+  double adapter = 0.0;  // the evaluations as the solver adapter times them, its unscaling included
   coopt::benchmarks::EvaluationTimes evaluations;
 };
 
@@ -55,7 +56,7 @@ SolveSplit solveSplit(const coopt::TrajectoryProblem& problem, int threads) {
   nlp.setThreads(threads);
   coopt::benchmarks::TimedNlp timed(nlp);
   const coopt::SolverResult r = coopt::IpoptSolver(coopt::IpoptOptions()).solve(timed);
-  return {r.iterations, r.objective, r.wall_time, timed.times()};
+  return {r.iterations, r.objective, r.wall_time, r.evaluation_time, timed.times()};
 }
 
 void printSplit(int threads, const std::vector<SolveSplit>& runs) {
@@ -63,10 +64,13 @@ void printSplit(int threads, const std::vector<SolveSplit>& runs) {
   std::vector<SolveSplit> sorted = runs;
   std::sort(sorted.begin(), sorted.end(), [](const SolveSplit& a, const SolveSplit& b) { return a.wall < b.wall; });
   const SolveSplit& s = sorted[sorted.size() / 2];
-  const double ours = s.evaluations.total(), ipopt = s.wall - ours;
+  // Ours: the adapter's time in the evaluations, with its scaling of z, G, J and the Hessian
+  // (what Ipopt's print_timing_statistics counts as function evaluations).
+  const double ours = s.adapter, ipopt = s.wall - ours;
   std::printf("bat_perch on %d thread%s: %d iterations, t_f = %.6f ms, %.3f s: Ipopt's own %.3f s, "
-              "our evaluations %.3f s (%.2f of Ipopt's own)\n",
-              threads, threads == 1 ? "" : "s", s.iterations, 1e3 * s.objective, s.wall, ipopt, ours, ours / ipopt);
+              "our evaluations %.3f s (%.2f of Ipopt's own; %.3f s in the NLP itself, by call:)\n",
+              threads, threads == 1 ? "" : "s", s.iterations, 1e3 * s.objective, s.wall, ipopt, ours, ours / ipopt,
+              s.evaluations.total());
   for (const coopt::benchmarks::CallTime& c : s.evaluations.calls)
     std::printf("  %-22s %4ld calls %8.3f s %8.3f ms a call\n", c.name, c.count, c.seconds,
                 c.count ? 1e3 * c.seconds / static_cast<double>(c.count) : 0.0);

@@ -3,8 +3,12 @@
 // entries structurally zero (the bat's trunk position enters no second derivative: 42 % of
 // the Hessian's entries, and 21 % of the Jacobian's), and every stored zero costs the linear
 // solver time at each factorisation.
+#include <cstdio>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <random>
+#include <string>
 #include <unordered_map>
 
 #include "coopt/design_collocation.h"
@@ -63,7 +67,76 @@ void DesignCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& 
 // same problem with GenericPlant and generic costs, at two independent generic points with
 // generic multipliers, the union of the blocks' non-zeros kept. The stand-ins ignore the
 // bounds, so nothing here depends on where in them the solve will go.
-void DesignCollocation::derivePatterns() {
+// What the stand-in's analysis found: the union of each interval block's non-zeros over the
+// two generic points, or dense (a transcription the stand-ins could not evaluate).
+struct DesignCollocation::StandInPatterns {
+  bool dense = false;
+  std::vector<Eigen::MatrixXd> hessian;  // per interval, jacobianCols() square
+  Eigen::MatrixXd jacobian;              // the stand-in's rows() x jacobianCols()
+};
+
+namespace {
+
+void appendMask(std::string& key, const DerivativePattern::Mask& mask) {
+  key += std::to_string(mask.rows()) + "x" + std::to_string(mask.cols()) + ":";
+  for (Eigen::Index k = 0; k < mask.size(); ++k) key += mask(k) ? '1' : '0';
+  key += ';';
+}
+
+// Everything the analysis depends on: the sizes and proven patterns of the plant and the
+// costs (the stand-ins are built from nothing else) and the transcription's options.
+// The sizes of the NLP enter too: they set how many generic numbers each point draws.
+std::string standInKey(const TrajectoryProblem& original, const CollocationOptions& o, int variables, int constraints) {
+  const Plant& plant = *original.plant;
+  std::string key = std::to_string(plant.numStates()) + "," + std::to_string(plant.numInputs()) + "," +
+                    std::to_string(plant.numParams()) + "," + std::to_string(variables) + "," +
+                    std::to_string(constraints) + ";";
+  const auto appendPattern = [&key](const DerivativePattern& pattern) {
+    appendMask(key, pattern.jacobian);
+    appendMask(key, pattern.hessian);
+  };
+  appendPattern(plant.dynamicsPattern());
+  if (original.running_cost) appendPattern(original.running_cost->pattern());
+  else key += "no running cost;";
+  if (original.final_cost) appendPattern(original.final_cost->pattern());
+  else key += "no final cost;";
+  key += std::to_string(o.knots) + "," + std::to_string(static_cast<int>(o.formulation)) + "," +
+         std::to_string(static_cast<int>(o.time_steps)) + "," + std::to_string(static_cast<int>(o.transcription)) + "," +
+         std::to_string(static_cast<int>(o.quadrature)) + "," + std::to_string(o.bound_midpoints) + ";";
+  char number[32];
+  for (double t : o.mesh) {
+    std::snprintf(number, sizeof number, "%a,", t);
+    key += number;
+  }
+  return key;
+}
+
+// The analyses done so far in this process, by key: a study builds the same NLP for every
+// point, and the analysis is most of its set-up (the bat: two Hessians of a stand-in NLP).
+// A few are kept; the cache is emptied when full rather than tracking use.
+template <typename Patterns>
+class KeyedCache {
+ public:
+  std::shared_ptr<const Patterns> find(const std::string& key) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = entries_.find(key);
+    return it == entries_.end() ? nullptr : it->second;
+  }
+  void add(const std::string& key, std::shared_ptr<const Patterns> patterns) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() >= kEntries) entries_.clear();
+    entries_.emplace(key, std::move(patterns));
+  }
+
+ private:
+  static constexpr size_t kEntries = 16;
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const Patterns>> entries_;
+};
+
+}  // namespace
+
+std::shared_ptr<const DesignCollocation::StandInPatterns> DesignCollocation::analyseStandIn() const {
   TrajectoryProblem generic = original_;
   // The terms' patterns are traced on their own (TermRows): the stand-in goes without them.
   generic.path_constraints.clear();
@@ -76,35 +149,56 @@ void DesignCollocation::derivePatterns() {
   DesignCollocation stand_in(generic, options_, PatternsLater());
   stand_in.buildHessianPattern({});  // dense: every block entry is evaluated
 
-  const auto keepDense = [this] {  // interval_jacobian_entries_ is dense until replaced
-    buildHessianPattern({});
-    buildJacobianPattern();
-  };
-  const int rows = defect_->rows(), cols = defect_->jacobianCols();
-  std::vector<Eigen::MatrixXd> hessian(numIntervals(), Eigen::MatrixXd::Zero(cols, cols));
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(rows, cols);
+  auto out = std::make_shared<StandInPatterns>();
+  const int rows = stand_in.defect_->rows(), cols = defect_->jacobianCols();
+  out->hessian.assign(numIntervals(), Eigen::MatrixXd::Zero(cols, cols));
+  out->jacobian = Eigen::MatrixXd::Zero(rows, cols);
+  // As many generic numbers as this NLP has variables and constraints (the stand-in has
+  // fewer constraints: no terms), so each point is the same whatever is cached.
+  const int n = num_vars_, m = num_cons_;
   std::vector<double> values(stand_in.hess_rows_.size());
   std::mt19937 rng(20261216);
   std::uniform_real_distribution<double> magnitude(1.0, 2.0);
   const auto generic_number = [&] { return (rng() % 2 == 0 ? 1.0 : -1.0) * magnitude(rng); };
-  Eigen::VectorXd z(num_vars_), lambda(num_cons_);
+  Eigen::VectorXd z(n), lambda(m);
   for (int point = 0; point < 2; ++point) {
-    for (int k = 0; k < num_vars_; ++k) z(k) = generic_number();
-    for (int k = 0; k < num_steps_; ++k) z(stepOffset() + k) = magnitude(rng);  // steps are positive
-    for (int r = 0; r < num_cons_; ++r) lambda(r) = generic_number();
+    for (int k = 0; k < n; ++k) z(k) = generic_number();
+    for (int k = 0; k < num_steps_; ++k) z(stand_in.stepOffset() + k) = magnitude(rng);  // steps are positive
+    for (int r = 0; r < m; ++r) lambda(r) = generic_number();
     // The stand-ins' values are finite by construction; a transcription that still fails
     // gets both patterns dense, which is always right.
-    if (!stand_in.hessianValues(z.data(), 1.0, lambda.data(), values.data())) return keepDense();
-    for (int i = 0; i < numIntervals(); ++i) {
-      hessian[i] += stand_in.hess_block_[i].cwiseAbs();
-      if (!stand_in.defect_->evaluate(z.data() + nodeOffset(firstNode(i)), params(z.data()), step(z.data(), i),
-                                      &stand_in.node_[firstNode(i)], stand_in.interval_defect_,
-                                      &stand_in.interval_jacobian_) ||
-          !stand_in.interval_jacobian_.allFinite())
-        return keepDense();
-      jacobian.topRows(stand_in.defect_->rows()) += stand_in.interval_jacobian_.cwiseAbs();
+    out->dense = !stand_in.hessianValues(z.data(), 1.0, lambda.data(), values.data());
+    for (int i = 0; i < numIntervals() && !out->dense; ++i) {
+      out->hessian[i] += stand_in.hess_block_[i].cwiseAbs();
+      const double* w = z.data() + stand_in.nodeOffset(stand_in.firstNode(i));
+      out->dense = !stand_in.defect_->evaluate(w, stand_in.params(z.data()), stand_in.step(z.data(), i),
+                                               &stand_in.node_[stand_in.firstNode(i)], stand_in.interval_defect_,
+                                               &stand_in.interval_jacobian_) ||
+                   !stand_in.interval_jacobian_.allFinite();
+      if (!out->dense) out->jacobian.topRows(rows) += stand_in.interval_jacobian_.cwiseAbs();
     }
+    if (out->dense) break;
   }
+  return out;
+}
+
+void DesignCollocation::derivePatterns() {
+  const std::string key = standInKey(original_, options_, num_vars_, num_cons_);
+  static KeyedCache<StandInPatterns> cache;  // thread-safe: it locks
+  std::shared_ptr<const StandInPatterns> found = cache.find(key);
+  if (!found) {
+    found = analyseStandIn();
+    cache.add(key, found);
+  }
+  if (found->dense) {  // interval_jacobian_entries_ is dense until replaced
+    buildHessianPattern({});
+    buildJacobianPattern();
+    return;
+  }
+  const int rows = defect_->rows(), cols = defect_->jacobianCols();
+  std::vector<Eigen::MatrixXd> hessian = found->hessian;
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(rows, cols);
+  jacobian.topRows(found->jacobian.rows()) = found->jacobian;
   // Path constraints at the Hermite-Simpson midpoints are not in the stand-in: their rows
   // couple the whole interval through c (3.7), so they and the Hessian blocks stay dense.
   if (defect_->midpointConstraintRows() > 0) {

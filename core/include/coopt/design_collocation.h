@@ -198,6 +198,9 @@ class DesignCollocation final : public Nlp {
   // Both patterns without the structural zeros, from the plant's and costs' patterns
   // (Plant::dynamicsPattern, RunningCost::pattern, FinalCost::pattern); dense if that fails.
   void derivePatterns();
+  // The stand-ins' analysis derivePatterns() uses, done once per structure in a process.
+  struct StandInPatterns;
+  std::shared_ptr<const StandInPatterns> analyseStandIn() const;
   // The trapezoid cost quadrature's second derivatives (CostQuadrature::kTrapezoid).
   void addTrapezoidCostHessian(int interval, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block,
                                double* cost_weights);

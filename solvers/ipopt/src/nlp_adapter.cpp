@@ -159,7 +159,7 @@ bool NlpAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
   });
 }
 
-bool NlpAdapter::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+bool NlpAdapter::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index /*n*/,
                                         Ipopt::Number*, bool& use_g_scaling, Ipopt::Index m,
                                         Ipopt::Number* g_scaling) {
   if (!scaling_) return false;
