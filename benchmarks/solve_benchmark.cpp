@@ -5,7 +5,7 @@
 // the exponent b of solve time ~ K^b (least squares on the logs). Also writes a CSV.
 //
 //   coopt_solve_benchmark [--problem bat_perch] [--intervals 80 ...] [--hessian exact ...]
-//                         [--formulation shared ...] [--scaling auto ...] [--runs 5] [--csv FILE]
+//                         [--formulation shared ...] [--scaling auto ...] [--runs 5] [--threads N] [--csv FILE]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,7 +36,7 @@ struct Row {
 };
 
 Row measure(const coopt::TrajectoryProblem& problem, const std::string& formulation,
-            const std::string& hessian, const std::string& scaling, int intervals, int runs,
+            const std::string& hessian, const std::string& scaling, int intervals, int runs, int threads,
             coopt::IpoptOptions ipopt) {
   coopt::CollocationOptions options = problem.defaults;
   options.knots = intervals + 1;
@@ -48,6 +48,7 @@ Row measure(const coopt::TrajectoryProblem& problem, const std::string& formulat
   for (int r = 0; r < runs; ++r) {
     const auto start = std::chrono::steady_clock::now();
     coopt::DesignCollocation nlp(problem, options);
+    nlp.setThreads(threads);
     setup.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     const coopt::SolverResult result = coopt::IpoptSolver(ipopt).solve(nlp);
     solve.push_back(result.wall_time);
@@ -84,13 +85,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> hessians = {"exact", "limited-memory"}, formulations = {"shared"},
                            scalings = {coopt::IpoptOptions{}.scaling};
   std::vector<std::string> raw_options;
-  int runs = 5;
+  int runs = 5, threads = 0;
   app.add_option("--problem", problem_name, "a built-in problem")->capture_default_str();
   app.add_option("--intervals", intervals, "meshes K (knots K + 1)")->capture_default_str();
   app.add_option("--hessian", hessians, "exact and/or limited-memory")->capture_default_str();
   app.add_option("--formulation", formulations, "shared and/or augmented")->capture_default_str();
   app.add_option("--scaling", scalings, "auto, gradient-based and/or off")->capture_default_str();
   app.add_option("--runs", runs, "solves per case; medians are reported")->check(CLI::PositiveNumber);
+  app.add_option("--threads", threads, "evaluation threads, as coopt solve --threads (0: the hardware's)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--csv", csv, "also write the table to this file");
   app.add_option("--ipopt", raw_options, "NAME=VALUE: any Ipopt option, for every case");
   CLI11_PARSE(app, argc, argv);
@@ -108,7 +112,7 @@ int main(int argc, char** argv) {
       for (const std::string& h : hessians)
         for (const std::string& s : scalings)
           for (int k : intervals) {
-            const Row r = measure(problem, f, h, s, k, runs, ipopt);
+            const Row r = measure(problem, f, h, s, k, runs, threads, ipopt);
             rows.push_back(r);
             std::printf("%-10s %-15s %-14s %5d %6d %12.7g %10.2f %10.3f %7.3f-%-8.3f %8.1f  %s\n", f.c_str(),
                         h.c_str(), s.c_str(), k, r.iterations, r.objective, 1e3 * r.setup, r.solve, r.solve_min,

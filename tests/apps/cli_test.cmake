@@ -22,6 +22,8 @@ run(2 ${COOPT} solve bat_perch --ipopt nlp_scaling_method=equilibration-based --
 expect_in("${err}" "needs HSL's MC19")
 run(2 ${COOPT} solve bat_perch --tol -1 --out ${WORK}/bad)
 expect_in("${err}" "tolerance")
+run(2 ${COOPT} solve bat_perch --threads -1 --out ${WORK}/bad)
+expect_in("${err}" "--threads")
 run(2 ${COOPT} solve bat_perch --scaling sideways --out ${WORK}/bad)
 expect_in("${err}" "scaling 'sideways' is not one of: auto, gradient-based, off")
 if(EXISTS ${WORK}/bad)

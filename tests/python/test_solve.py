@@ -64,6 +64,18 @@ def test_options_mean_what_the_flags_mean(cli, tmp_path):
     assert r.collocation["transcription"] == "lgl4" and r.collocation["formulation"] == "augmented"
 
 
+def test_threads_change_nothing_but_the_time(cli, tmp_path):
+    one = coopt.solve("bat_perch", threads=1)
+    two = coopt.solve("bat_perch", threads=2)
+    assert without_timing(one.document) == without_timing(two.document)
+    code, _, err = cli("solve", "bat_perch", "--threads", 3, "--out", tmp_path)
+    assert code == 0, err
+    assert without_timing(one.document) == without_timing(read(tmp_path / "solution.json"))
+    for bad in (-1, 1.5, True):
+        with pytest.raises(ValueError, match="threads="):
+            coopt.solve("bat_perch", threads=bad)
+
+
 def test_a_warm_start_from_a_result_is_the_command_lines_init(cli, tmp_path):
     first = coopt.solve("brachistochrone", knots=11)
     first.save(tmp_path / "first")

@@ -111,14 +111,7 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
     Values values;
     Mat R = Mat::Zero();  // d(tau - N - H qdd)/dz, qdd held fixed
     firstOrderPass(z, values, R);
-    const Mat A = values.inverse.lazyProduct(R);
-    for (int i = 0; i < kDof; ++i) {
-      xdot[i] = x[kDof + i];
-      xdot[kDof + i] = values.qdd(i);
-    }
-    jacobian.setZero();
-    for (int i = 0; i < kDof; ++i) jacobian(i, kDof + i) = 1.0;
-    jacobian.bottomRows(kDof) = A;
+    writeFirstOrder(x, values, values.inverse.lazyProduct(R), xdot, jacobian);
   }
 
   /// The structure of manipulatorDynamics, traced (dependency_tracer.h): the same H, N
@@ -154,13 +147,7 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
       dynamicsJacobian(x, u, p, xdot, jacobian);
       return;
     }
-    for (int i = 0; i < kDof; ++i) {
-      xdot[i] = x[kDof + i];
-      xdot[kDof + i] = values.qdd(i);
-    }
-    jacobian.setZero();
-    for (int i = 0; i < kDof; ++i) jacobian(i, kDof + i) = 1.0;
-    jacobian.bottomRows(kDof) = A;
+    writeFirstOrder(x, values, A, xdot, jacobian);
   }
 
  private:
@@ -200,6 +187,18 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
       qdd.noalias() = inverse * (tau - N);
     }
   };
+
+  // xdot = [v; qdd] and its Jacobian [[0 I 0 ...]; A], A = dqdd/dz.
+  static void writeFirstOrder(const double* x, const Values& values, const Mat& A, double* xdot,
+                              Eigen::Ref<Eigen::MatrixXd> jacobian) {
+    for (int i = 0; i < kDof; ++i) {
+      xdot[i] = x[kDof + i];
+      xdot[kDof + i] = values.qdd(i);
+    }
+    jacobian.setZero();
+    for (int i = 0; i < kDof; ++i) jacobian(i, kDof + i) = 1.0;
+    jacobian.bottomRows(kDof) = A;
+  }
 
   // The weighted Hessian, with the values and A = dqdd/dz it passes through; false (and
   // nothing computed) when every weight of qdd is 0: the top half of xdot is linear in z.
