@@ -21,17 +21,6 @@ table() {
   awk '/^multi-start   .*: [0-9]+ starts, /{on=1} /^wrote/{on=0} on' "$1"
 }
 
-# A CSV without its wall_time column (no two runs take the same time).
-without_wall_time() {
-  python3 - "$1" <<'PY'
-import csv, sys
-rows = list(csv.reader(open(sys.argv[1])))
-drop = rows[0].index("wall_time")
-for row in rows:
-    print(",".join(v for i, v in enumerate(row) if i != drop))
-PY
-}
-
 case "$KIND" in
   multistart)
     study=(solve brachistochrone --knots 301 --multistart 4 --seed 3)

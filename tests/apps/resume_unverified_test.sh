@@ -10,20 +10,7 @@ COOPT=$1
 WORK=$2
 rm -rf "$WORK"
 mkdir -p "$WORK"
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
-# The table without its wall_time column (no two runs take the same time).
-without_wall_time() {
-  python3 - "$1" <<'PY'
-import csv, sys
-rows = list(csv.reader(open(sys.argv[1])))
-drop = rows[0].index("wall_time")
-for row in rows:
-    print(",".join(v for i, v in enumerate(row) if i != drop))
-PY
-}
+. "$(dirname "$0")/signal_helpers.sh"  # fail, without_wall_time
 export COOPT_STUDY_PLOT_SCRIPT=/dev/null  # the table is tested here, not the figure
 
 study=(sweep bat_perch --param alpha_m --from 0.030 --to 0.020 --steps 4)

@@ -1,4 +1,4 @@
-# Helpers for the signal tests (bash): start a command in the background, wait for what it
+# Helpers for the signal and resume tests (bash): start a command in the background, wait for what it
 # writes, read JSON fields. Every wait has a deadline, so a hung run fails instead of hanging.
 
 fail() {
@@ -59,4 +59,15 @@ expect_json() {
   local got
   got=$(json "$1" "$2") || fail "$1: cannot read $2"
   [ "$got" = "$3" ] || fail "$1: $2 is '$got', expected '$3'"
+}
+
+# A CSV without its wall_time column (no two runs take the same time).
+without_wall_time() {
+  python3 - "$1" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+drop = rows[0].index("wall_time")
+for row in rows:
+    print(",".join(v for i, v in enumerate(row) if i != drop))
+PY
 }
