@@ -124,6 +124,7 @@ void DesignCollocation::setThreads(int threads) {
   pool_ = std::make_unique<WorkerPool>(threads);
   workers_.clear();
   for (int k = 0; k < pool_->size(); ++k) workers_.push_back(makeWorker());
+  chunk_ok_.assign(pool_->size(), 1);
 }
 
 double DesignCollocation::stepFactor(int interval) const { return num_steps_ > 1 ? 1.0 : step_scale_[interval]; }
@@ -205,6 +206,10 @@ void DesignCollocation::buildJacobianPattern() {
   terms_->jacobianPattern(jac_rows_, jac_cols_);
 }
 
+bool DesignCollocation::allChunksOk() const {
+  return std::all_of(chunk_ok_.begin(), chunk_ok_.end(), [](char ok) { return ok != 0; });
+}
+
 bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
   const bool same = cached_z_.size() == static_cast<size_t>(num_vars_) &&
                     std::equal(cached_z_.begin(), cached_z_.end(), z);
@@ -228,11 +233,12 @@ bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
   };
   bool finite = true;
   if (with_jacobian) {  // the Jacobians are worth sharing out; the values alone are not
-    std::vector<char> ok(nodes_, 1);
-    pool_->run(nodes_, [&](int begin, int end, int) {
-      for (int n = begin; n < end; ++n) ok[n] = evaluate(n);
+    pool_->run(nodes_, [&](int begin, int end, int k) {
+      bool chunk_finite = true;
+      for (int n = begin; n < end; ++n) chunk_finite = evaluate(n) && chunk_finite;
+      chunk_ok_[k] = chunk_finite;
     });
-    finite = std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+    finite = allChunksOk();
     node_jacobian_evals_ += nodes_;
   } else {
     for (int n = 0; n < nodes_; ++n) finite = evaluate(n) && finite;
@@ -323,20 +329,21 @@ bool DesignCollocation::jacobianValues(const double* z, double* values) {
   if (!updateNodes(z, true)) return false;
   const double* p = params(z);
   const int per_interval = static_cast<int>(interval_jacobian_entries_.size());
-  std::vector<char> ok(numIntervals(), 1);
   pool_->run(numIntervals(), [&](int begin, int end, int k) {
     Worker& worker = workers_[k];
+    chunk_ok_[k] = false;
     for (int i = begin; i < end; ++i) {
       const int first = firstNode(i);
-      ok[i] = worker.defect->evaluate(z + nodeOffset(first), p, step(z, i), &node_[first], worker.interval_defect,
-                                      &worker.interval_jacobian);
-      if (!ok[i]) return;
+      if (!worker.defect->evaluate(z + nodeOffset(first), p, step(z, i), &node_[first], worker.interval_defect,
+                                   &worker.interval_jacobian))
+        return;
       worker.interval_jacobian.rightCols<1>() *= stepFactor(i);  // d/dh of h_i = c_i h
       double* out = values + static_cast<long>(i) * per_interval;
       for (const auto& [r, c] : interval_jacobian_entries_) *out++ = worker.interval_jacobian(r, c);
     }
+    chunk_ok_[k] = true;
   });
-  if (!std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) return false;
+  if (!allChunksOk()) return false;
   double* out = values + static_cast<long>(numIntervals()) * per_interval;
   for (const LinearKnotConstraint* bc : {&problem_.initial, &problem_.final})
     for (int r = 0; r < bc->rows(); ++r)
@@ -424,13 +431,16 @@ void DesignCollocation::addNodeHessian(const double* z, int n, Worker& worker) {
 bool DesignCollocation::hessianValues(const double* z, double sigma, const double* lambda, double* values) {
   if (!updateNodes(z, true)) return false;
   // Each interval's own terms, the weights of its nodes' terms in its own slots ...
-  std::vector<char> ok(numIntervals(), 1);
   pool_->run(numIntervals(), [&](int begin, int end, int k) {
-    for (int i = begin; i < end; ++i) ok[i] = addIntervalHessian(z, i, sigma, lambda, workers_[k]);
+    chunk_ok_[k] = false;
+    for (int i = begin; i < end; ++i)
+      if (!addIntervalHessian(z, i, sigma, lambda, workers_[k])) return;
+    chunk_ok_[k] = true;
   });
-  if (!std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) return false;
+  if (!allChunksOk()) return false;
   // ... then each node's, into the block of the interval it starts (each block written by
-  // one thread, its nodes in time order).
+  // one thread, its nodes in time order). With a mesh, h_i = c_i h: then the step's row and
+  // column by c_i (its diagonal by c_i^2); the final cost's states are neither.
   pool_->run(numIntervals(), [&](int begin, int end, int k) {
     for (int i = begin; i < end; ++i) {
       const int last = i + 1 == numIntervals() ? firstNode(i) + s_ : firstNode(i) + s_ - 1;
@@ -438,6 +448,9 @@ bool DesignCollocation::hessianValues(const double* z, double sigma, const doubl
         gatherNodeWeights(n);
         addNodeHessian(z, n, workers_[k]);
       }
+      if (stepFactor(i) == 1.0) continue;
+      hess_block_[i].bottomRows<1>() *= stepFactor(i);
+      hess_block_[i].rightCols<1>() *= stepFactor(i);
     }
   });
   if (problem_.final_cost && sigma != 0.0) {
@@ -445,22 +458,16 @@ bool DesignCollocation::hessianValues(const double* z, double sigma, const doubl
     const int at = (s_ - 1) * stride();
     hess_block_.back().block(at, at, nx_, nx_) += sigma * final_hessian_;
   }
-  // With a mesh, h_i = c_i h: the step's row and column by c_i (its diagonal by c_i^2).
-  for (int i = 0; i < numIntervals(); ++i) {
-    if (stepFactor(i) == 1.0) continue;
-    hess_block_[i].bottomRows<1>() *= stepFactor(i);
-    hess_block_[i].rightCols<1>() *= stepFactor(i);
-  }
-  // The lower triangles, summed where neighbours share an entry; a structural zero has no
-  // entry (index -1).
-  std::fill(values, values + hess_rows_.size(), 0.0);
-  for (int i = 0; i < numIntervals(); ++i) {
-    const Eigen::MatrixXd& block = hess_block_[i];
-    const int* index = hess_index_[i].data();
-    for (int r = 0; r < block.rows(); ++r)
-      for (int c = 0; c <= r; ++c, ++index)
-        if (*index >= 0) values[*index] += block(r, c);
-  }
+  // The lower triangles, each entry summed over the intervals that share it in their order;
+  // the terms' own entries start at 0.
+  pool_->run(static_cast<int>(hess_rows_.size()), [&](int begin, int end, int) {
+    for (int e = begin; e < end; ++e) {
+      double sum = 0.0;
+      for (int s = hess_source_start_[e]; s < hess_source_start_[e + 1]; ++s)
+        sum += hess_block_[hess_sources_[s].first].data()[hess_sources_[s].second];
+      values[e] = sum;
+    }
+  });
   if (!terms_->addHessian(z, sigma, lambda, values)) return false;
   return std::all_of(values, values + hess_rows_.size(), [](double v) { return std::isfinite(v); });
 }

@@ -57,6 +57,20 @@ void DesignCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& 
     }
     return it->second;
   });
+  // Each entry's sources, counted then placed (a counting sort keeps the interval order).
+  hess_source_start_.assign(hess_rows_.size() + 1, 0);
+  for (const std::vector<int>& entries : hess_index_)
+    for (const int e : entries)
+      if (e >= 0) ++hess_source_start_[e + 1];
+  for (std::size_t e = 0; e + 1 < hess_source_start_.size(); ++e) hess_source_start_[e + 1] += hess_source_start_[e];
+  hess_sources_.resize(hess_source_start_.back());
+  std::vector<int> next(hess_source_start_.begin(), hess_source_start_.end() - 1);
+  for (int i = 0; i < numIntervals(); ++i) {
+    const int* e = hess_index_[i].data();
+    for (int r = 0; r < cols; ++r)
+      for (int c = 0; c <= r; ++c, ++e)
+        if (*e >= 0) hess_sources_[next[*e]++] = {i, c * cols + r};
+  }
 }
 
 // The structural non-zeros, from patterns proven for every point (Plant::dynamicsPattern

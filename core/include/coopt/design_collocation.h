@@ -229,6 +229,12 @@ class DesignCollocation final : public Nlp {
   std::vector<std::pair<int, int>> interval_jacobian_entries_;  // (row, col), row by row
   std::vector<int> hess_rows_, hess_cols_;
   std::vector<std::vector<int>> hess_index_;  // per interval: its lower triangle's entries, or -1
+  // The same map read the other way, for a scatter every thread can share: entry e of the
+  // Hessian's values sums hess_sources_[hess_source_start_[e] .. [e + 1]), each an
+  // (interval, place in its block's column-major data), in interval order (the order of a
+  // single thread's sum, so the bits do not depend on the threads).
+  std::vector<int> hess_source_start_;
+  std::vector<std::pair<int, int>> hess_sources_;
 
   // Workspace, reused across evaluations.
   std::vector<NodeDynamics> node_;
@@ -246,6 +252,8 @@ class DesignCollocation final : public Nlp {
   Eigen::MatrixXd final_hessian_;
   std::unique_ptr<WorkerPool> pool_;
   std::vector<Worker> workers_;  // one per thread of pool_
+  std::vector<char> chunk_ok_;   // per thread of pool_: its chunk evaluated (no allocation per call)
+  bool allChunksOk() const;
   // The running cost's pattern: no curvature (no Hessian terms), or constant (l's gradient
   // zero too: the objective's gradient is d/dh only, the bat's t_f).
   bool cost_curved_ = true, cost_constant_ = false;
