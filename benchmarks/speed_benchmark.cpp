@@ -141,6 +141,8 @@ int main(int argc, char** argv) {
   int threads = coopt::WorkerPool::hardwareThreads(), repeats = 3;
   app.add_option("--threads", threads, "threads of the multi-threaded solve and of the studies")->capture_default_str();
   app.add_option("--repeats", repeats, "runs of each part; medians are printed")->capture_default_str()->check(CLI::PositiveNumber);
+  bool split_only = false;
+  app.add_flag("--split-only", split_only, "the solve split alone, no studies");
   CLI11_PARSE(app, argc, argv);
 
   const coopt::TrajectoryProblem bat = coopt::builtinProblems().find("bat_perch")->make();
@@ -150,6 +152,7 @@ int main(int argc, char** argv) {
     printSplit(t, runs);
     if (threads == 1) break;
   }
+  if (split_only) return 0;
 
   coopt::study::SolveSetup setup{bat, {}};
   setup.options.threads = threads;

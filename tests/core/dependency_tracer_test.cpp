@@ -101,7 +101,7 @@ TEST(DependencyTracer, EveryNonlinearFunctionMatchesHessianJetsNonZeros) {
     f(in.x * in.y + in.z, x * y + z, ft, fj);
     EXPECT_EQ(inputsOf(ft), "111") << name;
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(ft.second[i][k], fj.h(i, k) != 0.0) << name << " (" << i << ", " << k << ")";
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(ft.second[i][k], fj.hessian()(i, k) != 0.0) << name << " (" << i << ", " << k << ")";
   }
 }
 
@@ -185,7 +185,7 @@ TEST(DependencyTracer, WorksInEigenAndThroughSolveSpd) {
   for (int i = 0; i < 2; ++i) {
     EXPECT_EQ(inputsOf(sol(i)), "011");
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) EXPECT_EQ(sol(i).second[a][b], solj(i).h(a, b) != 0.0) << i << ": " << a << ", " << b;
+      for (int b = 0; b < 3; ++b) EXPECT_EQ(sol(i).second[a][b], solj(i).hessian()(a, b) != 0.0) << i << ": " << a << ", " << b;
   }
 }
 

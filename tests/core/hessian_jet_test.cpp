@@ -8,6 +8,7 @@
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -40,8 +41,7 @@ void expectJet(const J& j, double a, const Vec& v, const Mat& h, const char* wha
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(j.v(i), v(i), tol) << what << ", d/dz_" << i;
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 2; ++k)
-      EXPECT_NEAR(j.h(i, k), h(i, k), tol) << what << ", h(" << i << "," << k << ")";
-  EXPECT_TRUE(j.h == j.h.transpose()) << what << ": asymmetric";
+      EXPECT_NEAR(j.hessian()(i, k), h(i, k), tol) << what << ", h(" << i << "," << k << ")";
 }
 
 Mat sym(double xx, double xy, double yy) { return (Mat() << xx, xy, xy, yy).finished(); }
@@ -60,14 +60,14 @@ TEST_P(HessianJetAt, ConstructorsSeedValueAndDirection) {
   expectJet(J(3.5), 3.5, Vec::Zero(), Mat::Zero(), "constant");
   expectJet(X, x, Vec(1, 0), Mat::Zero(), "variable 0");
   expectJet(Y, y, Vec(0, 1), Mat::Zero(), "variable 1");
-  expectJet(X * X * Y, x * x * y, F.v, F.h, "x * x * y");
+  expectJet(X * X * Y, x * x * y, F.v, F.hessian(), "x * x * y");
 }
 
 TEST_P(HessianJetAt, ArithmeticMatchesClosedForms) {
-  expectJet(+F, F.a, F.v, F.h, "+F");
-  expectJet(-F, -F.a, -F.v, -F.h, "-F");
-  expectJet(F + G, F.a + G.a, F.v + G.v, F.h + G.h, "F + G");
-  expectJet(F - G, F.a - G.a, F.v - G.v, F.h - G.h, "F - G");
+  expectJet(+F, F.a, F.v, F.hessian(), "+F");
+  expectJet(-F, -F.a, -F.v, -F.hessian(), "-F");
+  expectJet(F + G, F.a + G.a, F.v + G.v, F.hessian() + G.hessian(), "F + G");
+  expectJet(F - G, F.a - G.a, F.v - G.v, F.hessian() - G.hessian(), "F - G");
   // F G = x^2 y + x^4 y.
   expectJet(F * G, x * x * y + std::pow(x, 4) * y,
             Vec(2 * x * y + 4 * std::pow(x, 3) * y, x * x + std::pow(x, 4)),
@@ -76,18 +76,18 @@ TEST_P(HessianJetAt, ArithmeticMatchesClosedForms) {
   const double s = 1 / (1 + x * x);
   expectJet(F / G, y * (1 - s), Vec(2 * x * y * s * s, 1 - s),
             sym(y * (2 * s * s - 8 * x * x * s * s * s), 2 * x * s * s, 0), "F / G");
-  expectJet(F + 2.0, F.a + 2, F.v, F.h, "F + 2");
-  expectJet(2.0 + F, F.a + 2, F.v, F.h, "2 + F");
-  expectJet(F - 2.0, F.a - 2, F.v, F.h, "F - 2");
-  expectJet(2.0 - F, 2 - F.a, -F.v, -F.h, "2 - F");
-  expectJet(F * 3.0, 3 * F.a, 3 * F.v, 3 * F.h, "F * 3");
-  expectJet(3.0 * F, 3 * F.a, 3 * F.v, 3 * F.h, "3 * F");
-  expectJet(F / 4.0, F.a / 4, F.v / 4, F.h / 4, "F / 4");
+  expectJet(F + 2.0, F.a + 2, F.v, F.hessian(), "F + 2");
+  expectJet(2.0 + F, F.a + 2, F.v, F.hessian(), "2 + F");
+  expectJet(F - 2.0, F.a - 2, F.v, F.hessian(), "F - 2");
+  expectJet(2.0 - F, 2 - F.a, -F.v, -F.hessian(), "2 - F");
+  expectJet(F * 3.0, 3 * F.a, 3 * F.v, 3 * F.hessian(), "F * 3");
+  expectJet(3.0 * F, 3 * F.a, 3 * F.v, 3 * F.hessian(), "3 * F");
+  expectJet(F / 4.0, F.a / 4, F.v / 4, F.hessian() / 4, "F / 4");
   expectJet(4.0 / G, 4 * s, Vec(-8 * x * s * s, 0), sym(-8 * s * s + 32 * x * x * s * s * s, 0, 0), "4 / G");
 }
 
 TEST_P(HessianJetAt, CompoundAssignmentsEqualTheirOperatorsAndMayAlias) {
-  const auto same = [](const J& a, const J& b, const char* what) { expectJet(a, b.a, b.v, b.h, what); };
+  const auto same = [](const J& a, const J& b, const char* what) { expectJet(a, b.a, b.v, b.hessian(), what); };
   J r = F;
   same(r += G, F + G, "+=");
   same((r = F) -= G, F - G, "-=");
@@ -117,7 +117,7 @@ TEST_P(HessianJetAt, FunctionsFollowTheChainRule) {
   const J U = make(x * y + 0.5 * x, Vec(y + 0.5, x), sym(0, 1, 0));
   const J W = make(2 + x * x + y * y, Vec(2 * x, 2 * y), sym(2, 0, 2));
   const auto expectPhi = [](const J& j, const J& u, double phi, double d1, double d2, const char* what) {
-    expectJet(j, phi, d1 * u.v, d1 * u.h + d2 * u.v * u.v.transpose(), what);
+    expectJet(j, phi, d1 * u.v, d1 * u.hessian() + d2 * u.v * u.v.transpose(), what);
   };
   const double u = U.a, w = W.a;
   expectPhi(sin(U), U, std::sin(u), std::cos(u), -std::sin(u), "sin");
@@ -171,6 +171,39 @@ TEST_P(HessianJetAt, ExampleFunctionMatchesItsHessian) {
             "sin(x y) / (1 + x^2)");
 }
 
+// Only h's lower triangle is kept (pitfall 10): a NaN above the diagonal of every argument
+// changes no operation's result.
+TEST_P(HessianJetAt, NoOperationReadsTheUpperTriangle) {
+  J f = F, g = G;
+  f.h(0, 1) = g.h(0, 1) = std::nan("");
+  const std::vector<std::pair<const char*, J (*)(const J&, const J&)>> ops = {
+      {"f + g", [](const J& a, const J& b) { return a + b; }},
+      {"f - g", [](const J& a, const J& b) { return a - b; }},
+      {"f * g", [](const J& a, const J& b) { return a * b; }},
+      {"f / g", [](const J& a, const J& b) { return a / b; }},
+      {"-f + 2 g / 3", [](const J& a, const J& b) { return -a + 2.0 * b / 3.0 - 1.0; }},
+      {"sin f, exp g", [](const J& a, const J& b) { return sin(a) + exp(b); }},
+      {"pow(g, f)", [](const J& a, const J& b) { return pow(b, a); }},
+      {"atan2, hypot", [](const J& a, const J& b) { return atan2(a, b) + hypot(a, b) + hypot(a, b, a); }},
+      {"fma", [](const J& a, const J& b) { return fma(a, b, a); }},
+      {"compound", [](const J& a, const J& b) {
+         J r = a;
+         r += b;
+         r *= b;
+         r -= a;
+         r /= b;
+         r *= 2.0;
+         r /= 3.0;
+         return r;
+       }},
+  };
+  for (const auto& [what, op] : ops) {
+    const J clean = op(F, G), dirty = op(f, g);
+    EXPECT_TRUE(isfinite(dirty)) << what;
+    EXPECT_TRUE(dirty.hessian() == clean.hessian()) << what;
+  }
+}
+
 TEST_P(HessianJetAt, ClassifiesEveryPart) {
   EXPECT_TRUE(isfinite(F));
   EXPECT_FALSE(isnan(F) || isinf(F));
@@ -211,7 +244,6 @@ TEST(HessianJet, LltSolveMatchesFiniteDifferencesOfTheDoubleSolve) {
   const double e = 1e-4;
   for (int r = 0; r < 3; ++r) {
     EXPECT_NEAR(s(r).a, solve(z)(r), 1e-14);
-    EXPECT_TRUE(s(r).h == s(r).h.transpose());
     for (int i = 0; i < 2; ++i) {
       const Vec di = e * Vec::Unit(i);
       EXPECT_NEAR(s(r).v(i), (solve(z + di)(r) - solve(z - di)(r)) / (2 * e), 1e-7) << r << ", " << i;
@@ -219,7 +251,7 @@ TEST(HessianJet, LltSolveMatchesFiniteDifferencesOfTheDoubleSolve) {
         const Vec dk = e * Vec::Unit(k);
         const double fd = (solve(z + di + dk)(r) - solve(z + di - dk)(r) - solve(z - di + dk)(r) +
                            solve(z - di - dk)(r)) / (4 * e * e);
-        EXPECT_NEAR(s(r).h(i, k), fd, 1e-6) << r << ", " << i << ", " << k;
+        EXPECT_NEAR(s(r).hessian()(i, k), fd, 1e-6) << r << ", " << i << ", " << k;
       }
     }
   }
@@ -238,7 +270,7 @@ TEST(HessianJet, LdltLuAndInverseAgreeWithLlt) {
     for (const Eigen::Matrix<J, 3, 1>* other : {&ldlt, &lu, &inv}) {
       EXPECT_NEAR((*other)(r).a, llt(r).a, 1e-13);
       EXPECT_LT(((*other)(r).v - llt(r).v).cwiseAbs().maxCoeff(), 1e-12);
-      EXPECT_LT(((*other)(r).h - llt(r).h).cwiseAbs().maxCoeff(), 1e-11);
+      EXPECT_LT(((*other)(r).hessian() - llt(r).hessian()).cwiseAbs().maxCoeff(), 1e-11);
     }
 }
 
@@ -386,7 +418,6 @@ TEST_P(HessianJetFunction, MatchesFiniteDifferencesOfTheDoubleFunction) {
   const J f = jet(c.z);
   const double e = 1e-5, e2 = 1e-4;  // gradient steps; second differences of values
   EXPECT_NEAR(f.a, value(c.z), 1e-14 * (1 + std::abs(f.a))) << c.expr;
-  EXPECT_TRUE(f.h == f.h.transpose()) << c.expr << ": asymmetric";
   for (int i = 0; i < 2; ++i) {
     const Vec di = e * Vec::Unit(i), d2i = e2 * Vec::Unit(i);
     const double fd = (value(c.z + di) - value(c.z - di)) / (2 * e);
@@ -396,9 +427,9 @@ TEST_P(HessianJetFunction, MatchesFiniteDifferencesOfTheDoubleFunction) {
       const Vec d2k = e2 * Vec::Unit(k);
       const double fd2 = (value(c.z + d2i + d2k) - value(c.z + d2i - d2k) -
                           value(c.z - d2i + d2k) + value(c.z - d2i - d2k)) / (4 * e2 * e2);
-      EXPECT_NEAR(f.h(k, i), dv(k), 1e-6 * (1 + std::abs(dv(k))))
+      EXPECT_NEAR(f.hessian()(k, i), dv(k), 1e-6 * (1 + std::abs(dv(k))))
           << c.expr << ", h(" << k << "," << i << ") by differences of the gradient";
-      EXPECT_NEAR(f.h(k, i), fd2, 1e-6 * (1 + std::abs(fd2)))
+      EXPECT_NEAR(f.hessian()(k, i), fd2, 1e-6 * (1 + std::abs(fd2)))
           << c.expr << ", h(" << k << "," << i << ") by second differences";
     }
   }
@@ -410,7 +441,7 @@ INSTANTIATE_TEST_SUITE_P(CeresJetFunctions, HessianJetFunction, ::testing::Value
 // The branches and special values the differences above stay away from.
 TEST(HessianJet, NonSmoothFunctionsTakeTheDocumentedBranch) {
   const J F(0.5, 0), G = 0.5 + J(0.0, 1) * J(0.0, 1), nan(std::nan(""));
-  const auto same = [](const J& a, const J& b) { return a.a == b.a && a.v == b.v && a.h == b.h; };
+  const auto same = [](const J& a, const J& b) { return a.a == b.a && a.v == b.v && a.hessian() == b.hessian(); };
   EXPECT_TRUE(same(fmax(F, G), G) && same(fmin(F, G), F));  // ties: fmax g, fmin f
   EXPECT_TRUE(same(fmax(F, 0.5), J(0.5)) && same(fmin(F, 0.5), F));
   EXPECT_TRUE(same(fmax(0.5, G), G) && same(fmin(0.5, G), J(0.5)));
@@ -463,7 +494,7 @@ TEST(HessianJet, NumericLimitsReturnJets) {
   EXPECT_EQ(L::round_error().a, D::round_error());
   EXPECT_EQ(L::denorm_min().a, D::denorm_min());
   EXPECT_TRUE(std::isnan(L::signaling_NaN().a));
-  EXPECT_TRUE(L::denorm_min().v.isZero() && L::round_error().h.isZero());
+  EXPECT_TRUE(L::denorm_min().v.isZero() && L::round_error().hessian().isZero());
 }
 
 // A generic functor over the whole shared set compiles with ceres::Jet, HessianJet and
@@ -505,7 +536,6 @@ TEST(HessianJet, GenericFunctorMatchesCeresJet) {
   EXPECT_NEAR(h.a, d, 1e-14 * std::abs(d));
   EXPECT_NEAR(c.a, d, 1e-14 * std::abs(d));
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(h.v(i), c.v(i), 1e-13 * (1 + std::abs(c.v(i)))) << "d/dz_" << i;
-  EXPECT_TRUE(h.h == h.h.transpose());
 }
 
 }  // namespace

@@ -46,9 +46,8 @@ TEST(SolveSpd, HessianJetSecondDerivativesMatchTheDifferentiatedFactorisation) {
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(a(i).a, b(i).a, 1e-14);
     EXPECT_LT((a(i).v - b(i).v).cwiseAbs().maxCoeff(), 1e-13) << i;
-    EXPECT_LT((a(i).h - b(i).h).cwiseAbs().maxCoeff(), 1e-12) << i;
-    EXPECT_LT((a(i).h - a(i).h.transpose()).cwiseAbs().maxCoeff(), 1e-13) << i;
-    EXPECT_GT(a(i).h.cwiseAbs().maxCoeff(), 1e-3) << i;  // the check is not vacuous
+    EXPECT_LT((a(i).hessian() - b(i).hessian()).cwiseAbs().maxCoeff(), 1e-12) << i;
+    EXPECT_GT(a(i).hessian().cwiseAbs().maxCoeff(), 1e-3) << i;  // the check is not vacuous
   }
 }
 

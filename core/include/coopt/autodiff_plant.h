@@ -123,7 +123,8 @@ class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {
     hessian.setZero();
     // A weight of exactly 0 skips its row: less work, and 0 * inf cannot make a NaN.
     for (int r = 0; r < kStates; ++r)
-      if (weights[r] != 0.0) hessian.noalias() += weights[r] * out[r].h;
+      if (weights[r] != 0.0) hessian.template triangularView<Eigen::Lower>() += weights[r] * out[r].h;
+    fillUpperFromLower(hessian);  // HessianJet keeps the lower triangle
     if (!jacobian) return;
     for (int r = 0; r < kStates; ++r) {
       xdot[r] = out[r].a;

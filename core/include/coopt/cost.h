@@ -71,7 +71,7 @@ class AutoDiffRunningCost final : public RunningCost {
     std::array<HJet, kStates + kInputs> z;
     for (int i = 0; i < kStates; ++i) z[i] = HJet(x[i], i);
     for (int i = 0; i < kInputs; ++i) z[kStates + i] = HJet(u[i], kStates + i);
-    hess = f_(z.data(), z.data() + kStates).h;
+    hess = f_(z.data(), z.data() + kStates).hessian();
   }
   /// Traced from the functor (dependency_tracer.h); dense if it branches.
   DerivativePattern pattern() const override {
@@ -101,7 +101,7 @@ class AutoDiffFinalCost final : public FinalCost {
   void hessian(const double* x, Eigen::Ref<Eigen::MatrixXd> hess) const override {
     std::array<HJet, kStates> z;
     for (int i = 0; i < kStates; ++i) z[i] = HJet(x[i], i);
-    hess = f_(z.data()).h;
+    hess = f_(z.data()).hessian();
   }
   /// Traced from the functor (dependency_tracer.h); dense if it branches.
   DerivativePattern pattern() const override {

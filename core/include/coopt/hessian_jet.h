@@ -11,11 +11,13 @@
 //
 //   HessianJet<2> x(1.5, 0), y(-0.5, 1);        // the variables z_0 = 1.5, z_1 = -0.5
 //   HessianJet<2> f = sin(x * y) / (1.0 + x * x);
-//   // f.a = f(z), f.v = grad f(z), f.h = the 2 x 2 Hessian of f at z.
+//   // f.a = f(z), f.v = grad f(z), f.hessian() = the 2 x 2 Hessian of f at z.
 //
 // Every operation applies the second-order chain rule: for f -> phi(f),
 //   a = phi(f.a),  v = phi'(f.a) f.v,  h = phi'(f.a) f.h + phi''(f.a) f.v f.v^T,
-// and for two arguments the product rule's cross terms f.v g.v^T + g.v f.v^T.
+// and for two arguments the product rule's cross terms f.v g.v^T + g.v f.v^T. The Hessian
+// is symmetric, so only its lower triangle is computed and kept, in h: the operations
+// neither write nor read h's upper triangle, which is left unspecified.
 //
 // Pitfalls:
 //  1. The constructor from double is explicit (as ceres::Jet's): write T(0.0), not
@@ -39,13 +41,15 @@
 //     negative s gives NaN derivatives.
 //  7. Eigen mixes HessianJets only with HessianJets (no ScalarBinaryOpTraits): a double
 //     matrix times a HessianJet matrix does not compile. The plants need no such mix.
-//  8. isfinite, isnan and isinf look at every part (a NaN in one derivative is a NaN);
+//  8. isfinite, isnan and isinf look at every part kept (a NaN in one derivative is a NaN);
 //     ceres::Jet's look at the value only. isnormal, fpclassify, signbit and the quiet
 //     comparisons (isless, ..., isunordered) look at the value only, as ceres::Jet's:
 //     zero derivatives are normal.
 //  9. Derivatives are infinite or NaN where phi' is: sqrt and cbrt at 0, log at 0, asin
 //     and acos at +-1, hypot at the origin. lerp and midpoint exist in C++20 only (as
 //     ceres::Jet's); BesselJ0, J1 and Jn use POSIX jn.
+// 10. h holds the lower triangle only (row >= column): read the Hessian with hessian(), or
+//     h's lower triangle, never h whole; set h whole (j.h = M) or its lower triangle.
 #pragma once
 
 #include <cmath>
@@ -57,6 +61,18 @@
 
 namespace coopt {
 
+/// m's upper triangle set from its lower one: a symmetric matrix from the lower triangle
+/// HessianJet::h keeps (or a sum of them).
+template <typename Derived>
+void fillUpperFromLower(Eigen::MatrixBase<Derived>& m) {
+  for (Eigen::Index j = 1; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < j; ++i) m(i, j) = m(j, i);
+}
+template <typename Derived>
+void fillUpperFromLower(Eigen::MatrixBase<Derived>&& m) {
+  fillUpperFromLower(m);
+}
+
 template <int N>
 struct HessianJet {
   using Vector = Eigen::Matrix<double, N, 1>;
@@ -64,21 +80,48 @@ struct HessianJet {
 
   double a;
   Vector v;
-  Matrix h;
+  Matrix h;  ///< the Hessian's lower triangle (row >= column); the rest is unspecified
+
+  /// The Hessian whole: h's lower triangle mirrored.
+  Matrix hessian() const {
+    Matrix full = h;
+    fillUpperFromLower(full);
+    return full;
+  }
 
   HessianJet() : a(0.0), v(Vector::Zero()), h(Matrix::Zero()) {}
   explicit HessianJet(double value) : a(value), v(Vector::Zero()), h(Matrix::Zero()) {}
   /// The variable z_k = value: gradient e_k, Hessian zero.
   HessianJet(double value, int k) : HessianJet(value) { v(k) = 1.0; }
 
-  HessianJet& operator+=(const HessianJet& g) { a += g.a; v += g.v; h += g.h; return *this; }
-  HessianJet& operator-=(const HessianJet& g) { a -= g.a; v -= g.v; h -= g.h; return *this; }
+  HessianJet& operator+=(const HessianJet& g) {
+    for (int j = 0; j < N; ++j) low(h, j) += low(g.h, j);
+    a += g.a;
+    v += g.v;
+    return *this;
+  }
+  HessianJet& operator-=(const HessianJet& g) {
+    for (int j = 0; j < N; ++j) low(h, j) -= low(g.h, j);
+    a -= g.a;
+    v -= g.v;
+    return *this;
+  }
   HessianJet& operator*=(const HessianJet& g) { product(*this, g, *this); return *this; }
   HessianJet& operator/=(const HessianJet& g) { quotient(*this, g, *this); return *this; }
   HessianJet& operator+=(double s) { a += s; return *this; }
   HessianJet& operator-=(double s) { a -= s; return *this; }
-  HessianJet& operator*=(double s) { a *= s; v *= s; h *= s; return *this; }
-  HessianJet& operator/=(double s) { a /= s; v *= 1.0 / s; h *= 1.0 / s; return *this; }
+  HessianJet& operator*=(double s) {
+    for (int j = 0; j < N; ++j) low(h, j) *= s;
+    a *= s;
+    v *= s;
+    return *this;
+  }
+  HessianJet& operator/=(double s) {
+    for (int j = 0; j < N; ++j) low(h, j) *= 1.0 / s;
+    a /= s;
+    v *= 1.0 / s;
+    return *this;
+  }
 
   // The operators and functions are hidden friends: found by argument-dependent lookup
   // (as Eigen's `using std::sqrt; sqrt(x)` and our functors need), never by a qualified
@@ -87,14 +130,14 @@ struct HessianJet {
   friend HessianJet operator-(const HessianJet& f) { return linear(f, -f.a, -1.0); }
   friend HessianJet operator+(const HessianJet& f, const HessianJet& g) {
     HessianJet r{NoInit()};
-    r.h = f.h + g.h;
+    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j) + low(g.h, j);
     r.v = f.v + g.v;
     r.a = f.a + g.a;
     return r;
   }
   friend HessianJet operator-(const HessianJet& f, const HessianJet& g) {
     HessianJet r{NoInit()};
-    r.h = f.h - g.h;
+    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j) - low(g.h, j);
     r.v = f.v - g.v;
     r.a = f.a - g.a;
     return r;
@@ -278,15 +321,15 @@ struct HessianJet {
     HessianJet r{NoInit()};
     r.v = (x.a * x.v + y.a * y.v + z.a * z.v) * inv;
     for (int j = 0; j < N; ++j)
-      r.h.col(j) = (x.a * x.h.col(j) + y.a * y.h.col(j) + z.a * z.h.col(j) + x.v * x.v(j) +
-                    y.v * y.v(j) + z.v * z.v(j) - r.v * r.v(j)) * inv;
+      low(r.h, j) = (x.a * low(x.h, j) + y.a * low(y.h, j) + z.a * low(z.h, j) + low(x.v, j) * x.v(j) +
+                     low(y.v, j) * y.v(j) + low(z.v, j) * z.v(j) - low(r.v, j) * r.v(j)) * inv;
     r.a = n;
     return r;
   }
   friend HessianJet fma(const HessianJet& x, const HessianJet& y, const HessianJet& z) {
     HessianJet r{NoInit()};
     product(x, y, r);
-    r.h += z.h;
+    for (int j = 0; j < N; ++j) low(r.h, j) += low(z.h, j);
     r.v += z.v;
     r.a = std::fma(x.a, y.a, z.a);  // x y + z rounded once
     return r;
@@ -329,11 +372,13 @@ struct HessianJet {
 
   // Classification looks at every part: a NaN in one derivative is a NaN.
   friend bool isfinite(const HessianJet& f) {
-    return std::isfinite(f.a) && f.v.allFinite() && f.h.allFinite();
+    return std::isfinite(f.a) && f.v.allFinite() && !anyLower(f.h, [](double x) { return !std::isfinite(x); });
   }
-  friend bool isnan(const HessianJet& f) { return std::isnan(f.a) || f.v.hasNaN() || f.h.hasNaN(); }
+  friend bool isnan(const HessianJet& f) {
+    return std::isnan(f.a) || f.v.hasNaN() || anyLower(f.h, [](double x) { return std::isnan(x); });
+  }
   friend bool isinf(const HessianJet& f) {
-    return std::isinf(f.a) || f.v.array().isInf().any() || f.h.array().isInf().any();
+    return std::isinf(f.a) || f.v.array().isInf().any() || anyLower(f.h, [](double x) { return std::isinf(x); });
   }
   // The value only (pitfall 8).
   friend bool isnormal(const HessianJet& f) { return std::isnormal(f.a); }
@@ -349,16 +394,33 @@ struct HessianJet {
   struct NoInit {};
   explicit HessianJet(NoInit) {}
 
-  // The kernels write h column by column, then v, then a, and read column j of f.h and
-  // g.h only to write column j of r.h, so r may alias f or g (x *= x is correct). They
-  // add the outer products in symmetric pairs first (p_ij + p_ji), so h stays symmetric
-  // to the last bit. A column loop with f.v(j), g.v(j) held in registers measured 10 %
-  // faster on the bat plant than Eigen's fused lazyProduct, which reloads them per packet
-  // (it cannot rule out r.h aliasing f.v).
+  // Column j of a matrix from its diagonal down (the part of h that is kept), or the
+  // matching rows j.. of a vector.
+  template <typename M>
+  static auto low(M& m, int j) {
+    if constexpr (M::ColsAtCompileTime == 1)
+      return m.tail(N - j);
+    else
+      return m.col(j).tail(N - j);
+  }
+  template <typename Pred>
+  static bool anyLower(const Matrix& m, const Pred& pred) {
+    for (int j = 0; j < N; ++j)
+      for (int i = j; i < N; ++i)
+        if (pred(m(i, j))) return true;
+    return false;
+  }
+
+  // The kernels write h column by column (from the diagonal down), then v, then a, and
+  // read column j of f.h and g.h only to write column j of r.h, so r may alias f or g
+  // (x *= x is correct). A column loop with f.v(j), g.v(j) held in registers measured
+  // 10 % faster on the bat plant than Eigen's fused lazyProduct, which reloads them per
+  // packet (it cannot rule out r.h aliasing f.v). The lower triangle alone is 78 of the
+  // 144 entries for N = 12.
   static void product(const HessianJet& f, const HessianJet& g, HessianJet& r) {
     for (int j = 0; j < N; ++j) {
       const double fj = f.v(j), gj = g.v(j);
-      r.h.col(j) = f.a * g.h.col(j) + g.a * f.h.col(j) + (f.v * gj + g.v * fj);
+      low(r.h, j) = f.a * low(g.h, j) + g.a * low(f.h, j) + (low(f.v, j) * gj + low(g.v, j) * fj);
     }
     r.v = f.a * g.v + g.a * f.v;
     r.a = f.a * g.a;
@@ -369,7 +431,7 @@ struct HessianJet {
     const Vector qv = (f.v - qa * g.v) * inv;
     for (int j = 0; j < N; ++j) {
       const double qj = qv(j), gj = g.v(j);
-      q.h.col(j) = (f.h.col(j) - qa * g.h.col(j) - (qv * gj + g.v * qj)) * inv;
+      low(q.h, j) = (low(f.h, j) - qa * low(g.h, j) - (low(qv, j) * gj + low(g.v, j) * qj)) * inv;
     }
     q.v = qv;
     q.a = qa;
@@ -377,21 +439,21 @@ struct HessianJet {
   // phi linear in f (phi'' = 0): no outer product to form.
   static HessianJet linear(const HessianJet& f, double value, double d1) {
     HessianJet r{NoInit()};
-    r.h = d1 * f.h;
+    for (int j = 0; j < N; ++j) low(r.h, j) = d1 * low(f.h, j);
     r.v = d1 * f.v;
     r.a = value;
     return r;
   }
   static HessianJet shifted(const HessianJet& f, double value) {
     HessianJet r{NoInit()};
-    r.h = f.h;
+    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j);
     r.v = f.v;
     r.a = value;
     return r;
   }
   static HessianJet unary(const HessianJet& f, double value, double d1, double d2) {
     HessianJet r{NoInit()};
-    for (int j = 0; j < N; ++j) r.h.col(j) = d1 * f.h.col(j) + d2 * (f.v * f.v(j));
+    for (int j = 0; j < N; ++j) low(r.h, j) = d1 * low(f.h, j) + d2 * (low(f.v, j) * f.v(j));
     r.v = d1 * f.v;
     r.a = value;
     return r;
@@ -401,8 +463,8 @@ struct HessianJet {
     HessianJet r{NoInit()};
     for (int j = 0; j < N; ++j) {
       const double fj = f.v(j), gj = g.v(j);
-      r.h.col(j) = df * f.h.col(j) + dg * g.h.col(j) + dff * (f.v * fj) + dgg * (g.v * gj) +
-                   dfg * (f.v * gj + g.v * fj);
+      low(r.h, j) = df * low(f.h, j) + dg * low(g.h, j) + dff * (low(f.v, j) * fj) + dgg * (low(g.v, j) * gj) +
+                    dfg * (low(f.v, j) * gj + low(g.v, j) * fj);
     }
     r.v = df * f.v + dg * g.v;
     r.a = value;

@@ -36,6 +36,7 @@
 //  3. H's values must be symmetric: only its lower triangle is factorised.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <stdexcept>
@@ -332,9 +333,9 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
                        Square& G) const {
     pass<HessianJet, kBiasArgs>(z.bias, bias_, [this](const auto* a) { return bias(a); },
                                       [&](const auto& out) {
-      auto S = zeroLike(out(0).h);
+      auto S = zeroLike(out(0).h);  // its lower triangle, as HessianJet keeps
       for (int r = 0; r < kDof; ++r) {
-        S -= mu(r) * out(r).h;
+        S.template triangularView<Eigen::Lower>() -= mu(r) * out(r).h;
         for (int k = 0; k < bias_.count; ++k) R(r, biasColumn(bias_.index[k])) -= out(r).v(k);
       }
       scatter(S, bias_, &biasColumn, G);
@@ -343,7 +344,7 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
                                    [&](const auto& out) {
       auto S = zeroLike(out(0).h);
       for (int r = 0; r < kDof; ++r) {
-        S += mu(r) * out(r).h;
+        S.template triangularView<Eigen::Lower>() += mu(r) * out(r).h;
         for (int k = 0; k < input_.count; ++k) R(r, input_.index[k]) += out(r).v(k);
       }
       scatter(S, input_, &inputColumn, G);
@@ -354,7 +355,7 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
       for (int c = 0; c < kDof; ++c)
         for (int r = 0; r < kDof; ++r) {
           const auto& h = out(r, c);
-          S -= (mu(r) * qdd(c)) * h.h;
+          S.template triangularView<Eigen::Lower>() -= (mu(r) * qdd(c)) * h.h;
           for (int k = 0; k < mass_.count; ++k) {
             const int col = massColumn(mass_.index[k]);
             R(r, col) -= h.v(k) * qdd(c);
@@ -368,12 +369,13 @@ class ManipulatorPlant final : public FunctorPlant<Functor, 2 * Functor::kDof> {
   template <typename M>
   static M zeroLike(const M&) { return M::Zero(); }
 
-  // G(column(i), column(j)) += S(k, l) for the k-th and l-th active arguments i and j.
+  // G(column(i), column(j)) += S(k, l) for the k-th and l-th active arguments i and j;
+  // S is a lower triangle.
   template <typename S, int kArgs>
   static void scatter(const S& s, const ActiveArguments<kArgs>& active, int (*column)(int), Square& G) {
     for (int k = 0; k < active.count; ++k)
       for (int l = 0; l < active.count; ++l)
-        G(column(active.index[k]), column(active.index[l])) += s(k, l);
+        G(column(active.index[k]), column(active.index[l])) += s(std::max(k, l), std::min(k, l));
   }
 
   using FunctorPlant<Functor, kStates>::functor_;

@@ -88,20 +88,24 @@ Eigen::Matrix<HessianJet<N>, n, 1> solveSpd(const Eigen::Matrix<HessianJet<N>, n
   const Eigen::Matrix<double, n, N> dx = Hinv * first.D;
   // S_i = r_i'' - sum_j (x_j H_ij'' + H_ij' x_j'^T + x_j' H_ij'^T); then x'' = H^-1 S.
   std::array<Eigen::Matrix<double, N, N>, n> S;
+  // Lower triangles throughout, as HessianJet keeps.
   for (int i = 0; i < n; ++i) {
-    S[i] = r(i).h;
+    auto Si = S[i].template triangularView<Eigen::Lower>();
+    Si = r(i).h;
     for (int j = 0; j < n; ++j) {
-      S[i] -= first.x0(j) * H(i, j).h;
-      S[i].noalias() -= H(i, j).v * dx.row(j);
-      S[i].noalias() -= dx.row(j).transpose() * H(i, j).v.transpose();
+      Si -= first.x0(j) * H(i, j).h;
+      const Eigen::Matrix<double, N, N> outer = H(i, j).v * dx.row(j);
+      Si -= outer;
+      Si -= outer.transpose();
     }
   }
   Eigen::Matrix<HessianJet<N>, n, 1> x;
   for (int i = 0; i < n; ++i) {
     x(i).a = first.x0(i);
     x(i).v = dx.row(i).transpose();
-    x(i).h = Hinv(i, 0) * S[0];
-    for (int m = 1; m < n; ++m) x(i).h += Hinv(i, m) * S[m];
+    auto xi = x(i).h.template triangularView<Eigen::Lower>();
+    xi = Hinv(i, 0) * S[0];
+    for (int m = 1; m < n; ++m) xi += Hinv(i, m) * S[m];
   }
   return x;
 }

@@ -29,6 +29,7 @@
 //     boundary function of the bat (2 * 14 + 3 + 1 = 32 arguments) takes about 8 KB each.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <memory>
 
@@ -182,7 +183,8 @@ class AutoDiffTermFunction final : public TermFunction {
     Call::call(f_, a.data(), g.data());
     hessian.setZero();
     for (int r = 0; r < kOutputs; ++r)
-      if (weights[r] != 0.0) hessian += weights[r] * g[r].h;
+      if (weights[r] != 0.0) hessian.template triangularView<Eigen::Lower>() += weights[r] * g[r].h;
+    fillUpperFromLower(hessian);  // HessianJet keeps the lower triangle
   }
 
   void addJacobian(const double* args, double* out, int row0, const int* columns,
@@ -206,7 +208,8 @@ class AutoDiffTermFunction final : public TermFunction {
     for (int r = 0; r < kOutputs; ++r)
       if (weights[r] != 0.0)
         for (int i = 0; i < kArgs; ++i)
-          for (int j = 0; j < kArgs; ++j) hessian(columns[i], columns[j]) += weights[r] * g[r].h(i, j);
+          for (int j = 0; j < kArgs; ++j)
+            hessian(columns[i], columns[j]) += weights[r] * g[r].h(std::max(i, j), std::min(i, j));
   }
 
   DerivativePattern pattern() const override {
