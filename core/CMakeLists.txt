@@ -14,6 +14,7 @@ coopt_add_library(coopt_core core SOURCES
   src/design_collocation.cpp
   src/design_sensitivity.cpp
   src/design_collocation_scaling.cpp
+  src/design_collocation_places.cpp
   src/design_collocation_patterns.cpp
   src/design_collocation_terms.cpp
   src/generic_stand_ins.cpp
@@ -21,6 +22,7 @@ coopt_add_library(coopt_core core SOURCES
   src/integral_state_plant.cpp
   src/interval_defect.cpp
   src/lobatto_defect.cpp
+  src/multiplier_places.cpp
   src/open_loop_verification.cpp
   src/plugin_loader.cpp
   src/problem_registry.cpp

@@ -1,5 +1,6 @@
 // --init's document carries its multipliers to the solve (coopt/io/solve_request.h): used
-// on the same layout, where they start Ipopt at the optimum, and said unused on another.
+// on the same layout, where they start Ipopt at the optimum, carried to another mesh of the
+// same transcription, and said unused on another transcription.
 #include "coopt/io/solve_request.h"
 
 #include <gtest/gtest.h>
@@ -29,12 +30,20 @@ TEST(SolveRequest, InitPassesTheSavedMultipliersWhenTheLayoutMatches) {
   EXPECT_LT(again.solver.iterations, first.solver.iterations);
   EXPECT_NEAR(again.solver.objective / first.solver.objective, 1.0, 1e-9);
 
-  // The same document on another mesh: the trajectory is resampled, the multipliers left out.
+  // The same document on another mesh: the trajectory is resampled, the multipliers carried.
   warm.knots = 31;
   const study::SolveReport finer = study::solve(prepareSolve(builtinProblems(), warm));
   ASSERT_TRUE(finer.good());
-  EXPECT_FALSE(finer.start.with_multipliers);
-  EXPECT_TRUE(finer.start.multipliers_unused);
+  EXPECT_TRUE(finer.start.with_multipliers);
+  EXPECT_TRUE(finer.start.multipliers_mapped);
+  EXPECT_FALSE(finer.start.multipliers_unused);
+
+  // On another transcription they index other rows: left out.
+  warm.transcription = "lgl3";
+  const study::SolveReport other = study::solve(prepareSolve(builtinProblems(), warm));
+  ASSERT_TRUE(other.solver.converged());  // (not verified: a bang-bang force on 31 knots)
+  EXPECT_FALSE(other.start.with_multipliers || other.start.multipliers_mapped);
+  EXPECT_TRUE(other.start.multipliers_unused);
 }
 
 }  // namespace

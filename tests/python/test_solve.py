@@ -86,11 +86,11 @@ def test_a_warm_start_from_a_result_is_the_command_lines_init(cli, tmp_path):
     assert code == 0, err
     expected = without_timing(read(tmp_path / "second" / "solution.json"))
     assert without_timing(from_memory.document) == expected and without_timing(from_file.document) == expected
-    # 11 knots' multipliers do not index the 41-knot NLP: the duals start as Ipopt's own.
-    assert from_memory.start == {"warm": True, "near_optimum": True, "with_multipliers": False,
-                                 "multipliers_unused": True, "fell_back": False}
+    # 11 knots' multipliers do not index the 41-knot NLP: they are carried to its mesh.
+    assert from_memory.start == {"warm": True, "near_optimum": True, "with_multipliers": True,
+                                 "multipliers_mapped": True, "multipliers_unused": False, "fell_back": False}
     assert first.start == {"warm": False, "near_optimum": False, "with_multipliers": False,
-                           "multipliers_unused": False, "fell_back": False}
+                           "multipliers_mapped": False, "multipliers_unused": False, "fell_back": False}
 
 
 def test_load_reads_back_the_same_bits(tmp_path):

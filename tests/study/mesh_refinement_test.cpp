@@ -159,6 +159,8 @@ TEST(MeshRefinement, MeetsTheToleranceAndTheClosedForm) {
   EXPECT_EQ(s.refinement.back().intervals, s.options.knots - 1);
   for (size_t k = 1; k < s.refinement.size(); ++k) EXPECT_GT(s.refinement[k].intervals, s.refinement[k - 1].intervals);
   EXPECT_LE(s.refinement.back().worst, r.tolerance);
+  // Each pass starts from the pass before, its multipliers carried to the new mesh.
+  EXPECT_TRUE(s.start.near_optimum && s.start.multipliers_mapped);
   // The closed form (a cycloid, brachistochrone.h) to the refined mesh's accuracy.
   EXPECT_NEAR(s.solver.objective, s.problem.reference.value, 1e-6 * s.problem.reference.value);
 }

@@ -1,7 +1,8 @@
 // Warm starts (coopt/study/solve.h, WarmStartKind): from a nearby optimum the barrier starts
 // small and stays on its branch, checked against an independent cold solve; a failed warm
 // start falls back to the problem's guess and says so; a guess is left a guess. The
-// optimum's multipliers start the duals too, on its own layout only.
+// optimum's multipliers start the duals too: on its own layout, or carried to another mesh
+// (coopt/multiplier_places.h).
 #include "coopt/study/solve.h"
 
 #include <cmath>
@@ -43,6 +44,13 @@ TEST(WarmStart, TheBatOn161KnotsFromIts81KnotOptimumTakesAHandfulOfIterations) {
   EXPECT_FALSE(cold.start.warm);
   EXPECT_GT(cold.solver.iterations, fine.solver.iterations);
   EXPECT_NEAR(fine.solver.objective / cold.solver.objective, 1.0, 1e-5);
+  // With the 81-knot multipliers carried to 161 knots: fewer iterations, the same optimum.
+  warm.warm_multipliers = coarse.multipliers;
+  const SolveReport dual = solve(p, warm);
+  ASSERT_TRUE(dual.good()) << dual.solver.message;
+  EXPECT_TRUE(dual.start.with_multipliers && dual.start.multipliers_mapped);
+  EXPECT_LT(dual.solver.iterations, fine.solver.iterations);
+  EXPECT_NEAR(dual.solver.objective / fine.solver.objective, 1.0, 1e-9);
 }
 
 // Three iterations are too few from anywhere: the warm solve fails, the fallback from the
@@ -115,9 +123,9 @@ TEST(WarmStart, TheBatFromItsOwnOptimumAndMultipliersConvergesInAFewIterations) 
   EXPECT_LT(warm.solver.iterations, primal.solver.iterations);
 }
 
-// Multipliers of 21 knots index no row of 31 knots' NLP: not given to Ipopt (the solve is
-// the primal-only warm start's, to the bit) and the report says they went unused.
-TEST(WarmStart, MultipliersOfAnotherMeshAreNotUsedAndTheReportSaysSo) {
+// Multipliers of 21 knots index no row of 31 knots' NLP: they are carried to its mesh, to the
+// optimum the primal-only warm start reaches, and the report says so.
+TEST(WarmStart, MultipliersOfAnotherMeshAreCarriedToItAndTheReportSaysSo) {
   const TrajectoryProblem p = mass_rail::makeProblem();
   const SolveReport coarse = solve(p, withKnots(p, 21));
   ASSERT_TRUE(coarse.good());
@@ -127,11 +135,10 @@ TEST(WarmStart, MultipliersOfAnotherMeshAreNotUsedAndTheReportSaysSo) {
   const SolveReport without = solve(p, primal_only);
   ASSERT_TRUE(with.good());
   EXPECT_TRUE(with.start.near_optimum);
-  EXPECT_FALSE(with.start.with_multipliers);
-  EXPECT_TRUE(with.start.multipliers_unused);
-  EXPECT_FALSE(without.start.multipliers_unused);
-  EXPECT_EQ(with.solver.iterations, without.solver.iterations);
-  EXPECT_EQ(with.solver.objective, without.solver.objective);
+  EXPECT_TRUE(with.start.with_multipliers && with.start.multipliers_mapped);
+  EXPECT_FALSE(with.start.multipliers_unused || without.start.multipliers_unused || without.start.multipliers_mapped);
+  EXPECT_LE(with.solver.iterations, without.solver.iterations);
+  EXPECT_NEAR(with.solver.objective / without.solver.objective, 1.0, 1e-9);
   // A guess is no optimum: its multipliers are not used either.
   SolveOptions guess = warmFrom(coarse, withKnots(p, 21));
   guess.warm_start_kind = WarmStartKind::kGuess;

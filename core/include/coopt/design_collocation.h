@@ -36,6 +36,7 @@
 
 #include "coopt/collocation_options.h"
 #include "coopt/interval_defect.h"
+#include "coopt/multiplier_places.h"
 #include "coopt/nlp.h"
 #include "coopt/trajectory_problem.h"
 #include "coopt/worker_pool.h"
@@ -156,6 +157,9 @@ class DesignCollocation final : public Nlp {
     int output, node;
   };
   TermRow termRow(int row) const;
+  /// Where each variable and row sits on the mesh: what carries this NLP's multipliers to
+  /// another mesh of the same problem and transcription (coopt/multiplier_places.h).
+  MultiplierPlaces multiplierPlaces() const;
   /// The value of each Mayer term (coopt/problem_terms.h), unweighted, at z.
   Eigen::VectorXd mayerValues(const double* z) const;
 

@@ -192,7 +192,7 @@ SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options
     pass = setup;
     pass.options.warm_start = report.trajectory;  // resampled onto the new mesh
     pass.options.warm_start_kind = WarmStartKind::kNearbyOptimum;
-    pass.options.warm_multipliers.reset();  // of the mesh before: not this one's rows
+    pass.options.warm_multipliers = report.multipliers;  // of the mesh before: carried to this one
   }
   report.refinement = std::move(passes);
   return report;

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "coopt/collocated_trajectory.h"
 #include "coopt/design_collocation.h"
 #include "coopt/ipopt_solver.h"
+#include "coopt/multiplier_places.h"
 
 namespace coopt::study {
 namespace {
@@ -95,13 +97,22 @@ SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& opti
   const Eigen::VectorXd z0 = checkStartIsFinite(nlp, problem.name, options.warm_start.has_value());
   SolveReport r;
   const NlpLayout layout{problem.name, nlp.numVariables(), nlp.numConstraints(), nlp.options()};
-  // Duals belong with their optimum's point, and only on its own rows and columns.
+  // Duals belong with their optimum's point, on its own rows and columns or carried to
+  // this mesh's from another mesh of the same transcription.
   const NlpMultipliers* duals = nullptr;
+  std::optional<NlpMultipliers> mapped;
   if (options.warm_multipliers) {
     const SolutionMultipliers& given = *options.warm_multipliers;
-    if (options.warm_start && options.warm_start_kind == WarmStartKind::kNearbyOptimum &&
-        sameLayout(given.layout, layout) && given.values.fits(layout.variables, layout.constraints))
+    const bool near = options.warm_start && options.warm_start_kind == WarmStartKind::kNearbyOptimum;
+    if (near && sameLayout(given.layout, layout) && given.values.fits(layout.variables, layout.constraints)) {
       duals = &given.values;
+    } else if (near && sameTranscription(given.layout, layout)) {
+      const DesignCollocation from(problem, given.layout.collocation);  // the layout they index
+      if (from.numVariables() == given.layout.variables && from.numConstraints() == given.layout.constraints)
+        mapped = mapMultipliers(from.multiplierPlaces(), given.values, nlp.multiplierPlaces());
+      if (mapped) duals = &*mapped;
+      r.start.multipliers_mapped = mapped.has_value();
+    }
     r.start.with_multipliers = duals != nullptr;
     r.start.multipliers_unused = duals == nullptr;
   }
@@ -171,6 +182,7 @@ SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options)
   again.start.fell_back = true;
   again.start.with_multipliers = r.start.with_multipliers;
   again.start.multipliers_unused = r.start.multipliers_unused;
+  again.start.multipliers_mapped = r.start.multipliers_mapped;
   again.start.warm_status = r.solver.status;
   again.start.warm_iterations = r.solver.iterations;
   again.start.warm_wall_time = r.solver.wall_time;

@@ -91,6 +91,9 @@ struct StartRecord {
   /// The nearby optimum's multipliers started Ipopt's duals too (the failed attempt's, if
   /// fell_back: the solve again from the guess has none).
   bool with_multipliers = false;
+  /// with_multipliers, carried from another mesh of the same transcription
+  /// (coopt/multiplier_places.h).
+  bool multipliers_mapped = false;
   /// Multipliers were given but not used: of another layout (another mesh, say), or with a
   /// start that is no nearby optimum. The duals started as Ipopt starts them.
   bool multipliers_unused = false;
