@@ -205,14 +205,15 @@ int main(int argc, char** argv) {
   coopt::study::SolveSetup coarse = setup;
   coarse.options.collocation = bat.defaults;
   coarse.options.collocation->knots = 81;
-  const coopt::Trajectory start81 = coopt::study::solve(coarse).trajectory;
+  const coopt::study::SolveReport solved81 = coopt::study::solve(coarse);
   coopt::study::SolveSetup fine = setup;
   fine.options.collocation = bat.defaults;
   fine.options.collocation->knots = 161;
   const StudyCost fine_cold = medianRun([&] { return coldPoints(fine, {coopt::study::StudyPoint{}}); });
   const StudyCost fine_warm = medianRun([&] {
     coopt::study::SolveSetup warm = fine;
-    warm.options.warm_start = start81;
+    warm.options.warm_start = solved81.trajectory;  // with its multipliers, carried to 161 knots (as --init)
+    warm.options.warm_multipliers = solved81.multipliers;
     warm.options.warm_start_kind = coopt::study::WarmStartKind::kNearbyOptimum;
     const auto start = Clock::now();
     const coopt::study::SolveReport r = coopt::study::solve(warm);
