@@ -1,7 +1,9 @@
 #include "coopt/worker_pool.h"
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -64,6 +66,31 @@ TEST(WorkerPool, RethrowsAChunksExceptionAfterEveryChunkHasFinished) {
     if (end > begin) sum += end - begin;  // the empty chunks write nothing
   });
   EXPECT_EQ(sum, 1);
+}
+
+// Jobs a few microseconds apart (the threads still watching) and after pauses longer than
+// kSpinMicroseconds (the threads asleep), some throwing: every index is visited once a run,
+// whichever way the threads were found. .ci/thread-sanitize runs this file under TSan.
+TEST(WorkerPool, WakesForEveryJobAfterShortAndLongPauses) {
+  for (int threads : {2, 3}) {
+    WorkerPool pool(threads);
+    std::vector<int> visits(97, 0);
+    int thrown = 0;
+    for (int round = 0; round < 120; ++round) {
+      if (round % 3 == 0)
+        std::this_thread::sleep_for(std::chrono::microseconds(round % 2 ? 2 * WorkerPool::kSpinMicroseconds : 10));
+      try {
+        pool.run(97, [&](int begin, int end, int worker) {
+          for (int i = begin; i < end; ++i) ++visits[i];
+          if (round % 40 == 7 && worker == threads - 1) throw std::runtime_error("chunk failed");
+        });
+      } catch (const std::runtime_error&) {
+        ++thrown;
+      }
+    }
+    for (int i = 0; i < 97; ++i) EXPECT_EQ(visits[i], 120) << threads << " threads, index " << i;
+    EXPECT_EQ(thrown, 3) << threads << " threads";
+  }
 }
 
 }  // namespace
