@@ -139,6 +139,13 @@ TEST(WarmStart, MultipliersOfAnotherMeshAreCarriedToItAndTheReportSaysSo) {
   EXPECT_FALSE(with.start.multipliers_unused || without.start.multipliers_unused || without.start.multipliers_mapped);
   EXPECT_LE(with.solver.iterations, without.solver.iterations);
   EXPECT_NEAR(with.solver.objective / without.solver.objective, 1.0, 1e-9);
+  // A layout this problem cannot have (a tampered file's): not used, and no throw.
+  SolveOptions bad = warmFrom(coarse, withKnots(p, 31));
+  bad.warm_multipliers->layout.collocation.knots = 1;
+  const SolveReport b = solve(p, bad);
+  ASSERT_TRUE(b.good());
+  EXPECT_TRUE(b.start.multipliers_unused);
+  EXPECT_FALSE(b.start.with_multipliers || b.start.multipliers_mapped);
   // A guess is no optimum: its multipliers are not used either.
   SolveOptions guess = warmFrom(coarse, withKnots(p, 21));
   guess.warm_start_kind = WarmStartKind::kGuess;

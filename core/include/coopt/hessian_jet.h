@@ -398,7 +398,9 @@ struct HessianJet {
   // matching rows j.. of a vector.
   template <typename M>
   static auto low(M& m, int j) {
-    if constexpr (M::ColsAtCompileTime == 1)
+    if constexpr (N == 1)  // all of it, fixed-size: GCC 12 sees packets past a 1-long tail
+      return m.template topLeftCorner<1, 1>();
+    else if constexpr (M::ColsAtCompileTime == 1)
       return m.tail(N - j);
     else
       return m.col(j).tail(N - j);

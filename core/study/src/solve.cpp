@@ -107,9 +107,12 @@ SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& opti
     if (near && sameLayout(given.layout, layout) && given.values.fits(layout.variables, layout.constraints)) {
       duals = &given.values;
     } else if (near && sameTranscription(given.layout, layout)) {
-      const DesignCollocation from(problem, given.layout.collocation);  // the layout they index
-      if (from.numVariables() == given.layout.variables && from.numConstraints() == given.layout.constraints)
-        mapped = mapMultipliers(from.multiplierPlaces(), given.values, nlp.multiplierPlaces());
+      try {  // the layout they index (a saved file's: it may not be this problem's at all)
+        const DesignCollocation from(problem, given.layout.collocation);
+        if (from.numVariables() == given.layout.variables && from.numConstraints() == given.layout.constraints)
+          mapped = mapMultipliers(from.multiplierPlaces(), given.values, nlp.multiplierPlaces());
+      } catch (const std::exception&) {  // no such layout here: the duals start as Ipopt's own
+      }
       if (mapped) duals = &*mapped;
       r.start.multipliers_mapped = mapped.has_value();
     }

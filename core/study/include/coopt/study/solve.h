@@ -22,8 +22,9 @@
 //     for any failure. The caller owns signals; this library installs no handler.
 //  4. It writes nothing and prints nothing; coopt/io/solution_files.h writes the report.
 //  5. A warm start from an earlier optimum should say so (WarmStartKind::kNearbyOptimum);
-//     left a guess, Ipopt treats it as one. Its multipliers (warm_multipliers) are used
-//     only on the same layout (coopt/study/multipliers.h): another mesh's are left out.
+//     left a guess, Ipopt treats it as one. Its multipliers (warm_multipliers) are used on
+//     the same layout (coopt/study/multipliers.h) and carried to another mesh of the same
+//     transcription (coopt/multiplier_places.h); another transcription's are left out.
 #pragma once
 
 #include <optional>
@@ -63,8 +64,9 @@ struct SolveOptions {
   /// What warm_start is (see WarmStartKind).
   WarmStartKind warm_start_kind = WarmStartKind::kGuess;
   /// The nearby optimum's multipliers (SolveReport::multipliers): with a kNearbyOptimum
-  /// warm start of the same layout they start Ipopt's duals too; otherwise they are not
-  /// used and SolveReport::start says so.
+  /// warm start of the same layout they start Ipopt's duals too, of another mesh of the
+  /// same transcription they are carried to this one first; otherwise they are not used.
+  /// SolveReport::start says which.
   std::optional<SolutionMultipliers> warm_multipliers;
   /// Ipopt's mu_init from a nearby optimum (an mu_init among ipopt.raw wins).
   double warm_mu_init = 1e-7;
