@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <utility>
+#include <vector>
+
+#include "coopt/derivative_pattern.h"
 
 namespace coopt {
 namespace {
@@ -47,7 +50,14 @@ HermiteSimpsonDefect::HermiteSimpsonDefect(const Plant& plant, bool bound_midpoi
   jm_.setZero(m, jacobianCols());
   hm_.setZero(m, m);
   lhess_.setZero(nx_ + nu_, nx_ + nu_);
-  chain_.setZero(m, jacobianCols());
+  const DerivativePattern::Mask curvature = plant.dynamicsPattern().hessian;
+  for (int i = 0; i < m; ++i)
+    if (curvature.row(i).any()) curved_.push_back(i);  // ascending: the states come first
+  curved_states_ = static_cast<int>(std::count_if(curved_.begin(), curved_.end(), [&](int i) { return i < nx_; }));
+  const int curved = static_cast<int>(curved_.size());
+  curved_h_.setZero(curved, curved_states_);
+  curved_dc_.setZero(curved_states_, jacobianCols());
+  chain_.setZero(curved, jacobianCols());
   nu_w_.setZero(nx_);
   mu_.setZero(nx_);
   cross_.setZero(jacobianCols());
@@ -64,20 +74,37 @@ void HermiteSimpsonDefect::formMidpointArgumentJacobian() {
 void HermiteSimpsonDefect::addMidpointCurvature(const Eigen::MatrixXd& H, Eigen::Ref<Eigen::MatrixXd> block) {
   // J_m^T H J_m with J_m = d[c; u_mid; p]/d[w p h]: c's rows are dc_, u_mid's average the
   // two knots' inputs and p's select a column, so only dc_ is multiplied out; the other
-  // rows are copies of columns and rows (a third of the dense product's work).
-  const int s = nx_ + nu_, cp = 2 * s;
-  chain_.noalias() = H.leftCols(nx_) * dc_;  // H J_m, (nx + nu + np) x cols
-  for (int i = 0; i < nu_; ++i) {
-    chain_.col(nx_ + i) += 0.5 * H.col(nx_ + i);
-    chain_.col(s + nx_ + i) += 0.5 * H.col(nx_ + i);
+  // rows are copies of columns and rows. Only the arguments with curvature take part (H's
+  // other rows and columns are zero by the plant's pattern): for the bat 11 of 18, with 8
+  // of its 12 states, a little over half the dense products' work.
+  const int s = nx_ + nu_, cp = 2 * s, curved = static_cast<int>(curved_.size());
+  for (int b = 0; b < curved_states_; ++b) {
+    curved_dc_.row(b) = dc_.row(curved_[b]);
+    for (int a = 0; a < curved; ++a) curved_h_(a, b) = H(curved_[a], curved_[b]);
   }
-  for (int j = 0; j < np_; ++j) chain_.col(cp + j) += H.col(s + j);
-  block.noalias() += dc_.transpose() * chain_.topRows(nx_);
-  for (int i = 0; i < nu_; ++i) {
-    block.row(nx_ + i) += 0.5 * chain_.row(nx_ + i);
-    block.row(s + nx_ + i) += 0.5 * chain_.row(nx_ + i);
+  chain_.noalias() = curved_h_ * curved_dc_;  // (H J_m) on the curved rows
+  for (int k = curved_states_; k < curved; ++k) {
+    const int i = curved_[k];
+    for (int a = 0; a < curved; ++a) {
+      const double hai = H(curved_[a], i);
+      if (i < s) {  // an input: u_mid = (u_0 + u_1) / 2
+        chain_(a, i) += 0.5 * hai;
+        chain_(a, s + i) += 0.5 * hai;
+      } else {  // a parameter
+        chain_(a, cp + i - s) += hai;
+      }
+    }
   }
-  for (int j = 0; j < np_; ++j) block.row(cp + j) += chain_.row(s + j);
+  block.noalias() += curved_dc_.transpose() * chain_.topRows(curved_states_);
+  for (int k = curved_states_; k < curved; ++k) {
+    const int i = curved_[k];
+    if (i < s) {
+      block.row(i) += 0.5 * chain_.row(k);
+      block.row(s + i) += 0.5 * chain_.row(k);
+    } else {
+      block.row(cp + i - s) += chain_.row(k);
+    }
+  }
 }
 
 void HermiteSimpsonDefect::addStateCurvature(const Eigen::VectorXd& nu, double h, const NodeDynamics* f,

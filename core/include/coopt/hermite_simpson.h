@@ -83,6 +83,11 @@ class HermiteSimpsonDefect final : public IntervalDefect {
   NodeDynamics mid_;
   Eigen::MatrixXd dc_, dcdot_;
   Eigen::MatrixXd jm_, hm_, lhess_, chain_;  // second-derivative workspace (chain_: H J_m)
+  // The plant's arguments with curvature (a row of its Hessian pattern not all zero), states
+  // first, and how many are states; addMidpointCurvature multiplies out only these.
+  std::vector<int> curved_;
+  int curved_states_ = 0;
+  Eigen::MatrixXd curved_h_, curved_dc_;  // H(curved, curved states), dc_(curved states, :)
   Eigen::VectorXd nu_w_;
   Eigen::RowVectorXd cross_;
 };
