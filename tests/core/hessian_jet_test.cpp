@@ -204,6 +204,22 @@ TEST_P(HessianJetAt, NoOperationReadsTheUpperTriangle) {
   }
 }
 
+// Copies, assignments and constants carry the lower triangle (all that is kept) whole,
+// written column by column with fixed-size segments.
+TEST_P(HessianJetAt, CopiesAndConstantsCarryTheKeptTriangle) {
+  J f = F;
+  f.h(0, 1) = std::nan("");  // above the diagonal: not kept, not carried
+  const J copied(f);
+  J assigned(3.0);
+  assigned = f;
+  EXPECT_TRUE(copied.hessian() == F.hessian());
+  EXPECT_TRUE(assigned.hessian() == F.hessian());
+  EXPECT_EQ(copied.v, F.v);
+  EXPECT_EQ(assigned.a, F.a);
+  EXPECT_TRUE(J().hessian().isZero(0.0) && J().v.isZero(0.0) && J().a == 0.0);
+  EXPECT_TRUE(J(2.5).hessian().isZero(0.0) && J(2.5).v.isZero(0.0) && J(2.5).a == 2.5);
+}
+
 TEST_P(HessianJetAt, ClassifiesEveryPart) {
   EXPECT_TRUE(isfinite(F));
   EXPECT_FALSE(isnan(F) || isinf(F));
