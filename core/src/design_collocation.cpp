@@ -233,10 +233,13 @@ bool DesignCollocation::updateNodes(const double* z, bool with_jacobian) {
   };
   bool finite = true;
   if (with_jacobian) {  // the Jacobians are worth sharing out; the values alone are not
-    pool_->run(nodes_, [&](int begin, int end, int k) {
-      bool chunk_finite = true;
-      for (int n = begin; n < end; ++n) chunk_finite = evaluate(n) && chunk_finite;
-      chunk_ok_[k] = chunk_finite;
+    // The first job after Ipopt's own work: a pool thread may be asleep and start late, so
+    // the knots go out a few at a time to whichever thread is free.
+    std::fill(chunk_ok_.begin(), chunk_ok_.end(), 1);
+    pool_->runBalanced(nodes_, 4, [&](int begin, int end, int k) {
+      bool piece_finite = true;
+      for (int n = begin; n < end; ++n) piece_finite = evaluate(n) && piece_finite;
+      if (!piece_finite) chunk_ok_[k] = 0;
     });
     finite = allChunksOk();
     node_jacobian_evals_ += nodes_;

@@ -1,5 +1,6 @@
 #include "coopt/worker_pool.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -44,6 +45,21 @@ struct WorkerPool::Threads {
   Chunk chunk = nullptr;
   const void* job = nullptr;
   int count = 0;
+  int grain = 0;                // 0: one fixed chunk per thread; else pieces of `grain` items
+  std::atomic<int> next{0};     // the first item no thread has taken yet (pieces only)
+
+  // Thread k's share of the job: its fixed chunk, or pieces taken until none is left.
+  void work(int k, int size) {
+    if (grain == 0) {
+      chunk(job, chunkBegin(count, k, size), chunkBegin(count, k + 1, size), k);
+      return;
+    }
+    for (;;) {
+      const int begin = next.fetch_add(grain, std::memory_order_relaxed);
+      if (begin >= count) return;
+      chunk(job, begin, std::min(count, begin + grain), k);
+    }
+  }
   std::mutex mutex;
   std::condition_variable job_posted, jobs_done;
   std::exception_ptr error;  // the first chunk's exception among the pool threads'
@@ -92,7 +108,7 @@ WorkerPool::WorkerPool(int threads) : size_(threads == 0 ? hardwareThreads() : t
         seen = t.generation.load(std::memory_order_acquire);
         if (t.stop) return;
         try {
-          t.chunk(t.job, chunkBegin(t.count, k, size), chunkBegin(t.count, k + 1, size), k);
+          t.work(k, size);
         } catch (...) {
           const std::lock_guard<std::mutex> lock(t.mutex);
           if (!t.error) t.error = std::current_exception();
@@ -109,7 +125,7 @@ WorkerPool::~WorkerPool() {
   for (std::thread& thread : threads_->threads) thread.join();
 }
 
-void WorkerPool::runChunks(int count, Chunk chunk, const void* job) {
+void WorkerPool::runChunks(int count, int grain, Chunk chunk, const void* job) {
   if (!threads_) {
     chunk(job, 0, count, 0);
     return;
@@ -118,12 +134,14 @@ void WorkerPool::runChunks(int count, Chunk chunk, const void* job) {
   t.chunk = chunk;
   t.job = job;
   t.count = count;
+  t.grain = grain;
+  t.next.store(0, std::memory_order_relaxed);
   t.error = nullptr;
   t.pending.store(size_ - 1, std::memory_order_relaxed);
   t.post();
   std::exception_ptr own;
   try {
-    chunk(job, chunkBegin(count, 0, size_), chunkBegin(count, 1, size_), 0);
+    t.work(0, size_);
   } catch (...) {
     own = std::current_exception();
   }

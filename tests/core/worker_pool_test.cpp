@@ -41,6 +41,44 @@ TEST(WorkerPool, VisitsEveryIndexOnceInFixedContiguousChunks) {
   }
 }
 
+// runBalanced: every index once, in pieces of `grain` consecutive items starting at
+// multiples of it (the last shorter), each piece on one worker in range; one thread runs
+// all of [0, count) in one call. After long pauses too (a thread asleep takes fewer).
+TEST(WorkerPool, BalancedRunsVisitEveryIndexOnceInPieces) {
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    for (int count : {0, 1, 5, 81}) {
+      for (int grain : {1, 4, 100}) {
+        for (int round = 0; round < 3; ++round) {
+          if (round == 2) std::this_thread::sleep_for(std::chrono::microseconds(3 * WorkerPool::kSpinMicroseconds));
+          std::vector<std::atomic<int>> visits(count);
+          std::atomic<int> calls{0}, bad{0};
+          pool.runBalanced(count, grain, [&](int begin, int end, int worker) {
+            ++calls;
+            if (worker < 0 || worker >= threads || (threads > 1 && begin >= end)) ++bad;
+            if (threads > 1 && (begin % grain != 0 || end - begin > grain)) ++bad;
+            for (int i = begin; i < end; ++i) ++visits[i];
+          });
+          EXPECT_EQ(bad.load(), 0) << threads << " threads, count " << count << ", grain " << grain;
+          for (int i = 0; i < count; ++i) EXPECT_EQ(visits[i].load(), 1) << "index " << i << " of " << count;
+          const int pieces = (count + grain - 1) / grain;
+          EXPECT_EQ(calls.load(), threads == 1 ? 1 : pieces) << threads << " threads, count " << count;
+        }
+      }
+    }
+  }
+  // A piece that throws: the rest finish, run rethrows, and the pool serves the next call.
+  WorkerPool pool(2);
+  EXPECT_THROW(pool.runBalanced(40, 4,
+                                [&](int begin, int, int) {
+                                  if (begin == 8) throw std::runtime_error("piece failed");
+                                }),
+               std::runtime_error);
+  std::atomic<int> sum{0};
+  pool.runBalanced(10, 3, [&](int begin, int end, int) { sum += end - begin; });
+  EXPECT_EQ(sum.load(), 10);
+}
+
 TEST(WorkerPool, ZeroThreadsMeansTheHardwaresAndNegativeIsRefused) {
   EXPECT_EQ(WorkerPool(0).size(), WorkerPool::hardwareThreads());
   EXPECT_GE(WorkerPool::hardwareThreads(), 1);

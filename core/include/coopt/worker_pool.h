@@ -52,7 +52,17 @@ class WorkerPool {
   /// may be empty when count < size().
   template <typename Job>
   void run(int count, const Job& job) {
-    runChunks(count, &callJob<Job>, &job);
+    runChunks(count, 0, &callJob<Job>, &job);
+  }
+
+  /// job(begin, end, worker) on consecutive pieces of `grain` items of [0, count) (the
+  /// last may be shorter), each taken by whichever thread is free first, so a thread that
+  /// starts late (woken from sleep) takes fewer. A worker may run several pieces or none:
+  /// the job must give the same result whichever thread runs a piece, and per-worker state
+  /// (a flag) must hold across pieces. On one thread: one call on all of [0, count).
+  template <typename Job>
+  void runBalanced(int count, int grain, const Job& job) {
+    runChunks(count, grain < 1 ? 1 : grain, &callJob<Job>, &job);
   }
 
   /// The hardware's threads (1 if it cannot tell).
@@ -69,7 +79,7 @@ class WorkerPool {
   static void callJob(const void* job, int begin, int end, int worker) {
     (*static_cast<const Job*>(job))(begin, end, worker);
   }
-  void runChunks(int count, Chunk chunk, const void* job);
+  void runChunks(int count, int grain, Chunk chunk, const void* job);
 
   struct Threads;
   int size_;
