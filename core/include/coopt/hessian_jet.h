@@ -29,7 +29,7 @@
 //     allocates. A functor's 6 x 6 matrix of them and its LLT take a few hundred KB of
 //     STACK: call it on a thread with a normal (MB-sized) stack.
 //  4. Cost grows as N^2 per operation (a Jacobian's as N): the bat plant's Hessian
-//     (N = 18) costs about 6 of its Jacobians (28.6 against 4.9 us, benchmarks/README.md).
+//     (N = 18) costs about 6 of its Jacobians (28.3 against 5.0 us, benchmarks/README.md).
 //  5. Non-smooth functions give the derivatives of the branch taken, also on the kink or
 //     jump itself: abs (zero second derivative, also at 0; slope sign(f.a), so -1 at -0),
 //     comparisons and branches; floor and ceil (zero derivatives); fmax, fmin (at a tie
@@ -56,8 +56,6 @@
 #include <limits>
 #include <numeric>  // std::midpoint (C++20)
 #include <ostream>
-#include <type_traits>
-#include <utility>
 
 #include <Eigen/Core>
 
@@ -86,41 +84,24 @@ struct HessianJet {
 
   /// The Hessian whole: h's lower triangle mirrored.
   Matrix hessian() const {
-    Matrix full;
-    forColumns([&](auto j) { lowAt(full, j) = lowAt(h, j); });
+    Matrix full = h;
     fillUpperFromLower(full);
     return full;
   }
 
-  // Only the kept lower triangle is zeroed, column by column: a whole-matrix Zero()
-  // became a `rep stos` per jet, and the plants construct many zero jets (Eigen
-  // constructs every element of a matrix of them, the seeds are zero jets).
-  HessianJet() : HessianJet(0.0) {}
-  explicit HessianJet(double value) : a(value), v(Vector::Zero()) {
-    forColumns([&](auto j) { lowAt(h, j).setZero(); });
-  }
-  // Copies carry the kept triangle only: the upper one is never written, so copying it
-  // would read indeterminate values, and would move 1.8 times the data.
-  HessianJet(const HessianJet& g) : a(g.a), v(g.v) {
-    forColumns([&](auto j) { lowAt(h, j) = lowAt(g.h, j); });
-  }
-  HessianJet& operator=(const HessianJet& g) {
-    forColumns([&](auto j) { lowAt(h, j) = lowAt(g.h, j); });
-    v = g.v;
-    a = g.a;
-    return *this;
-  }
+  HessianJet() : a(0.0), v(Vector::Zero()), h(Matrix::Zero()) {}
+  explicit HessianJet(double value) : a(value), v(Vector::Zero()), h(Matrix::Zero()) {}
   /// The variable z_k = value: gradient e_k, Hessian zero.
   HessianJet(double value, int k) : HessianJet(value) { v(k) = 1.0; }
 
   HessianJet& operator+=(const HessianJet& g) {
-    forColumns([&](auto j) { lowAt(h, j) += lowAt(g.h, j); });
+    for (int j = 0; j < N; ++j) low(h, j) += low(g.h, j);
     a += g.a;
     v += g.v;
     return *this;
   }
   HessianJet& operator-=(const HessianJet& g) {
-    forColumns([&](auto j) { lowAt(h, j) -= lowAt(g.h, j); });
+    for (int j = 0; j < N; ++j) low(h, j) -= low(g.h, j);
     a -= g.a;
     v -= g.v;
     return *this;
@@ -130,13 +111,13 @@ struct HessianJet {
   HessianJet& operator+=(double s) { a += s; return *this; }
   HessianJet& operator-=(double s) { a -= s; return *this; }
   HessianJet& operator*=(double s) {
-    forColumns([&](auto j) { lowAt(h, j) *= s; });
+    for (int j = 0; j < N; ++j) low(h, j) *= s;
     a *= s;
     v *= s;
     return *this;
   }
   HessianJet& operator/=(double s) {
-    forColumns([&](auto j) { lowAt(h, j) *= 1.0 / s; });
+    for (int j = 0; j < N; ++j) low(h, j) *= 1.0 / s;
     a /= s;
     v *= 1.0 / s;
     return *this;
@@ -149,14 +130,14 @@ struct HessianJet {
   friend HessianJet operator-(const HessianJet& f) { return linear(f, -f.a, -1.0); }
   friend HessianJet operator+(const HessianJet& f, const HessianJet& g) {
     HessianJet r{NoInit()};
-    forColumns([&](auto j) { lowAt(r.h, j) = lowAt(f.h, j) + lowAt(g.h, j); });
+    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j) + low(g.h, j);
     r.v = f.v + g.v;
     r.a = f.a + g.a;
     return r;
   }
   friend HessianJet operator-(const HessianJet& f, const HessianJet& g) {
     HessianJet r{NoInit()};
-    forColumns([&](auto j) { lowAt(r.h, j) = lowAt(f.h, j) - lowAt(g.h, j); });
+    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j) - low(g.h, j);
     r.v = f.v - g.v;
     r.a = f.a - g.a;
     return r;
@@ -339,17 +320,16 @@ struct HessianJet {
     const double n = std::hypot(x.a, y.a, z.a), inv = 1.0 / n;
     HessianJet r{NoInit()};
     r.v = (x.a * x.v + y.a * y.v + z.a * z.v) * inv;
-    forColumns([&](auto j) {
-      lowAt(r.h, j) = (x.a * lowAt(x.h, j) + y.a * lowAt(y.h, j) + z.a * lowAt(z.h, j) + lowAt(x.v, j) * x.v(int(j)) +
-                       lowAt(y.v, j) * y.v(int(j)) + lowAt(z.v, j) * z.v(int(j)) - lowAt(r.v, j) * r.v(int(j))) * inv;
-    });
+    for (int j = 0; j < N; ++j)
+      low(r.h, j) = (x.a * low(x.h, j) + y.a * low(y.h, j) + z.a * low(z.h, j) + low(x.v, j) * x.v(j) +
+                     low(y.v, j) * y.v(j) + low(z.v, j) * z.v(j) - low(r.v, j) * r.v(j)) * inv;
     r.a = n;
     return r;
   }
   friend HessianJet fma(const HessianJet& x, const HessianJet& y, const HessianJet& z) {
     HessianJet r{NoInit()};
     product(x, y, r);
-    forColumns([&](auto j) { lowAt(r.h, j) += lowAt(z.h, j); });
+    for (int j = 0; j < N; ++j) low(r.h, j) += low(z.h, j);
     r.v += z.v;
     r.a = std::fma(x.a, y.a, z.a);  // x y + z rounded once
     return r;
@@ -415,26 +395,16 @@ struct HessianJet {
   explicit HessianJet(NoInit) {}
 
   // Column j of a matrix from its diagonal down (the part of h that is kept), or the
-  // matching rows j.. of a vector, with j fixed at compile time: the kernels run unrolled
-  // over the N columns, each a fixed-size segment, so Eigen emits straight packet code with
-  // no loop over a runtime-sized tail (the bat plant's Hessian: 10.0 -> 8.0 us).
-  template <typename M, int J>
-  static auto lowAt(M& m, std::integral_constant<int, J>) {
-    if constexpr (M::ColsAtCompileTime == 1)
-      return m.template tail<N - J>();
+  // matching rows j.. of a vector.
+  template <typename M>
+  static auto low(M& m, int j) {
+    if constexpr (N == 1)  // all of it, fixed-size: GCC 12 sees packets past a 1-long tail
+      return m.template topLeftCorner<1, 1>();
+    else if constexpr (M::ColsAtCompileTime == 1)
+      return m.tail(N - j);
     else
-      return m.col(J).template tail<N - J>();
+      return m.col(j).tail(N - j);
   }
-  template <typename F, int... J>
-  static void forColumnsOf(F& f, std::integer_sequence<int, J...>) {
-    (f(std::integral_constant<int, J>()), ...);
-  }
-  /// f(j) for j = 0 .. N-1, each j a std::integral_constant.
-  template <typename F>
-  static void forColumns(F&& f) {
-    forColumnsOf(f, std::make_integer_sequence<int, N>());
-  }
-
   template <typename Pred>
   static bool anyLower(const Matrix& m, const Pred& pred) {
     for (int j = 0; j < N; ++j)
@@ -445,15 +415,15 @@ struct HessianJet {
 
   // The kernels write h column by column (from the diagonal down), then v, then a, and
   // read column j of f.h and g.h only to write column j of r.h, so r may alias f or g
-  // (x *= x is correct). A column loop with f.v(int(j)), g.v(int(j)) held in registers measured
+  // (x *= x is correct). A column loop with f.v(j), g.v(j) held in registers measured
   // 10 % faster on the bat plant than Eigen's fused lazyProduct, which reloads them per
   // packet (it cannot rule out r.h aliasing f.v). The lower triangle alone is 78 of the
   // 144 entries for N = 12.
   static void product(const HessianJet& f, const HessianJet& g, HessianJet& r) {
-    forColumns([&](auto j) {
-      const double fj = f.v(int(j)), gj = g.v(int(j));
-      lowAt(r.h, j) = f.a * lowAt(g.h, j) + g.a * lowAt(f.h, j) + (lowAt(f.v, j) * gj + lowAt(g.v, j) * fj);
-    });
+    for (int j = 0; j < N; ++j) {
+      const double fj = f.v(j), gj = g.v(j);
+      low(r.h, j) = f.a * low(g.h, j) + g.a * low(f.h, j) + (low(f.v, j) * gj + low(g.v, j) * fj);
+    }
     r.v = f.a * g.v + g.a * f.v;
     r.a = f.a * g.a;
   }
@@ -461,31 +431,31 @@ struct HessianJet {
   static void quotient(const HessianJet& f, const HessianJet& g, HessianJet& q) {
     const double inv = 1.0 / g.a, qa = f.a / g.a;
     const Vector qv = (f.v - qa * g.v) * inv;
-    forColumns([&](auto j) {
-      const double qj = qv(int(j)), gj = g.v(int(j));
-      lowAt(q.h, j) = (lowAt(f.h, j) - qa * lowAt(g.h, j) - (lowAt(qv, j) * gj + lowAt(g.v, j) * qj)) * inv;
-    });
+    for (int j = 0; j < N; ++j) {
+      const double qj = qv(j), gj = g.v(j);
+      low(q.h, j) = (low(f.h, j) - qa * low(g.h, j) - (low(qv, j) * gj + low(g.v, j) * qj)) * inv;
+    }
     q.v = qv;
     q.a = qa;
   }
   // phi linear in f (phi'' = 0): no outer product to form.
   static HessianJet linear(const HessianJet& f, double value, double d1) {
     HessianJet r{NoInit()};
-    forColumns([&](auto j) { lowAt(r.h, j) = d1 * lowAt(f.h, j); });
+    for (int j = 0; j < N; ++j) low(r.h, j) = d1 * low(f.h, j);
     r.v = d1 * f.v;
     r.a = value;
     return r;
   }
   static HessianJet shifted(const HessianJet& f, double value) {
     HessianJet r{NoInit()};
-    forColumns([&](auto j) { lowAt(r.h, j) = lowAt(f.h, j); });
+    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j);
     r.v = f.v;
     r.a = value;
     return r;
   }
   static HessianJet unary(const HessianJet& f, double value, double d1, double d2) {
     HessianJet r{NoInit()};
-    forColumns([&](auto j) { lowAt(r.h, j) = d1 * lowAt(f.h, j) + d2 * (lowAt(f.v, j) * f.v(int(j))); });
+    for (int j = 0; j < N; ++j) low(r.h, j) = d1 * low(f.h, j) + d2 * (low(f.v, j) * f.v(j));
     r.v = d1 * f.v;
     r.a = value;
     return r;
@@ -493,11 +463,11 @@ struct HessianJet {
   static HessianJet binary(const HessianJet& f, const HessianJet& g, double value, double df,
                            double dg, double dff, double dfg, double dgg) {
     HessianJet r{NoInit()};
-    forColumns([&](auto j) {
-      const double fj = f.v(int(j)), gj = g.v(int(j));
-      lowAt(r.h, j) = df * lowAt(f.h, j) + dg * lowAt(g.h, j) + dff * (lowAt(f.v, j) * fj) + dgg * (lowAt(g.v, j) * gj) +
-                    dfg * (lowAt(f.v, j) * gj + lowAt(g.v, j) * fj);
-    });
+    for (int j = 0; j < N; ++j) {
+      const double fj = f.v(j), gj = g.v(j);
+      low(r.h, j) = df * low(f.h, j) + dg * low(g.h, j) + dff * (low(f.v, j) * fj) + dgg * (low(g.v, j) * gj) +
+                    dfg * (low(f.v, j) * gj + low(g.v, j) * fj);
+    }
     r.v = df * f.v + dg * g.v;
     r.a = value;
     return r;
