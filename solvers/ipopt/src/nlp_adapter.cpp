@@ -5,7 +5,6 @@
 #include <cmath>
 #include <exception>
 #include <utility>
-#include <vector>
 
 namespace coopt {
 namespace {
@@ -52,17 +51,7 @@ NlpAdapter::NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling
       stop_(std::move(stop)),
       start_(start),
       variable_scale_(scaling ? scaling->variables : Eigen::VectorXd::Ones(nlp.numVariables())),
-      physical_z_(nlp.numVariables()) {
-  // Each nonzero's divisor, gathered once: the per-call loop is then one vectorised
-  // division, the same one (the same bits) as dividing by the gathered scales each call.
-  if (!scaling) return;
-  const std::vector<int>&jac_cols = nlp.jacobianCols(), &rows = nlp.hessianRows(), &cols = nlp.hessianCols();
-  jacobian_divisor_.resize(static_cast<Eigen::Index>(jac_cols.size()));
-  for (size_t k = 0; k < jac_cols.size(); ++k) jacobian_divisor_(k) = variable_scale_(jac_cols[k]);
-  if (!exact_hessian) return;
-  hessian_divisor_.resize(static_cast<Eigen::Index>(rows.size()));
-  for (size_t k = 0; k < rows.size(); ++k) hessian_divisor_(k) = variable_scale_(rows[k]) * variable_scale_(cols[k]);
-}
+      physical_z_(nlp.numVariables()) {}
 
 const double* NlpAdapter::physical(const Ipopt::Number* x) {
   physical_z_ = Eigen::Map<const Eigen::VectorXd>(x, physical_z_.size()).cwiseQuotient(variable_scale_);
@@ -145,7 +134,8 @@ bool NlpAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
   const ScopedTimer timer(evaluation_seconds_);
   return guarded([&] {
     if (!nlp_.jacobianValues(physical(x), values)) return false;
-    if (scaling_) Eigen::Map<Eigen::ArrayXd>(values, nele_jac) /= jacobian_divisor_.array();
+    const std::vector<int>& cols = nlp_.jacobianCols();
+    for (Ipopt::Index k = 0; k < nele_jac; ++k) values[k] /= variable_scale_(cols[k]);
     return true;
   });
 }
@@ -163,7 +153,8 @@ bool NlpAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
   const ScopedTimer timer(evaluation_seconds_);
   return guarded([&] {
     if (!nlp_.hessianValues(physical(x), obj_factor, lambda, values)) return false;
-    if (scaling_) Eigen::Map<Eigen::ArrayXd>(values, nele_hess) /= hessian_divisor_.array();
+    const std::vector<int>&rows = nlp_.hessianRows(), &cols = nlp_.hessianCols();
+    for (Ipopt::Index k = 0; k < nele_hess; ++k) values[k] /= variable_scale_(rows[k]) * variable_scale_(cols[k]);
     return true;
   });
 }

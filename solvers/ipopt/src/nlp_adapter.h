@@ -92,7 +92,6 @@ class NlpAdapter final : public Ipopt::TNLP {
   const NlpMultipliers* start_;
   bool stopped_ = false;
   Eigen::VectorXd variable_scale_, physical_z_;
-  Eigen::VectorXd jacobian_divisor_, hessian_divisor_;  ///< each nonzero's scale (with scaling only)
   Eigen::VectorXd final_z_, final_z_lower_, final_z_upper_, final_lambda_;
   double final_objective_ = 0.0;
   double evaluation_seconds_ = 0.0;
