@@ -19,6 +19,8 @@ coopt_add_library(coopt_core core SOURCES
   src/design_collocation_terms.cpp
   src/generic_stand_ins.cpp
   src/hermite_simpson.cpp
+  src/hessian_jet_kernels_narrow.cpp
+  src/hessian_jet_kernels_wide.cpp
   src/integral_state_plant.cpp
   src/interval_defect.cpp
   src/lobatto_defect.cpp

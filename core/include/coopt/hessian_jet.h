@@ -59,6 +59,8 @@
 
 #include <Eigen/Core>
 
+#include "coopt/hessian_jet_kernels.h"
+
 namespace coopt {
 
 /// m's upper triangle set from its lower one: a symmetric matrix from the lower triangle
@@ -84,44 +86,33 @@ struct HessianJet {
 
   /// The Hessian whole: h's lower triangle mirrored.
   Matrix hessian() const {
-    Matrix full = h;
+    Matrix full;
+    for (int j = 0; j < N; ++j) low(full, j) = low(h, j);
     fillUpperFromLower(full);
     return full;
   }
 
-  HessianJet() : a(0.0), v(Vector::Zero()), h(Matrix::Zero()) {}
-  explicit HessianJet(double value) : a(value), v(Vector::Zero()), h(Matrix::Zero()) {}
+  // Zeroing and copies touch the kept triangle only: a whole-matrix Zero() became a
+  // `rep stos` per jet (the plants construct many zero jets), and a whole copy moves 1.8
+  // times the data, half of it unspecified.
+  HessianJet() : HessianJet(0.0) {}
+  explicit HessianJet(double value) { Kernels::constant(value, *this); }
+  HessianJet(const HessianJet& g) { Kernels::copy(g, *this); }
+  HessianJet& operator=(const HessianJet& g) {
+    Kernels::copy(g, *this);
+    return *this;
+  }
   /// The variable z_k = value: gradient e_k, Hessian zero.
   HessianJet(double value, int k) : HessianJet(value) { v(k) = 1.0; }
 
-  HessianJet& operator+=(const HessianJet& g) {
-    for (int j = 0; j < N; ++j) low(h, j) += low(g.h, j);
-    a += g.a;
-    v += g.v;
-    return *this;
-  }
-  HessianJet& operator-=(const HessianJet& g) {
-    for (int j = 0; j < N; ++j) low(h, j) -= low(g.h, j);
-    a -= g.a;
-    v -= g.v;
-    return *this;
-  }
+  HessianJet& operator+=(const HessianJet& g) { Kernels::add(*this, g, *this); return *this; }
+  HessianJet& operator-=(const HessianJet& g) { Kernels::subtract(*this, g, *this); return *this; }
   HessianJet& operator*=(const HessianJet& g) { product(*this, g, *this); return *this; }
   HessianJet& operator/=(const HessianJet& g) { quotient(*this, g, *this); return *this; }
   HessianJet& operator+=(double s) { a += s; return *this; }
   HessianJet& operator-=(double s) { a -= s; return *this; }
-  HessianJet& operator*=(double s) {
-    for (int j = 0; j < N; ++j) low(h, j) *= s;
-    a *= s;
-    v *= s;
-    return *this;
-  }
-  HessianJet& operator/=(double s) {
-    for (int j = 0; j < N; ++j) low(h, j) *= 1.0 / s;
-    a /= s;
-    v *= 1.0 / s;
-    return *this;
-  }
+  HessianJet& operator*=(double s) { Kernels::scale(*this, s, a * s, *this); return *this; }
+  HessianJet& operator/=(double s) { Kernels::scale(*this, 1.0 / s, a / s, *this); return *this; }
 
   // The operators and functions are hidden friends: found by argument-dependent lookup
   // (as Eigen's `using std::sqrt; sqrt(x)` and our functors need), never by a qualified
@@ -130,16 +121,12 @@ struct HessianJet {
   friend HessianJet operator-(const HessianJet& f) { return linear(f, -f.a, -1.0); }
   friend HessianJet operator+(const HessianJet& f, const HessianJet& g) {
     HessianJet r{NoInit()};
-    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j) + low(g.h, j);
-    r.v = f.v + g.v;
-    r.a = f.a + g.a;
+    Kernels::add(f, g, r);
     return r;
   }
   friend HessianJet operator-(const HessianJet& f, const HessianJet& g) {
     HessianJet r{NoInit()};
-    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j) - low(g.h, j);
-    r.v = f.v - g.v;
-    r.a = f.a - g.a;
+    Kernels::subtract(f, g, r);
     return r;
   }
   friend HessianJet operator*(const HessianJet& f, const HessianJet& g) {
@@ -329,8 +316,7 @@ struct HessianJet {
   friend HessianJet fma(const HessianJet& x, const HessianJet& y, const HessianJet& z) {
     HessianJet r{NoInit()};
     product(x, y, r);
-    for (int j = 0; j < N; ++j) low(r.h, j) += low(z.h, j);
-    r.v += z.v;
+    Kernels::add(r, z, r);
     r.a = std::fma(x.a, y.a, z.a);  // x y + z rounded once
     return r;
   }
@@ -394,17 +380,10 @@ struct HessianJet {
   struct NoInit {};
   explicit HessianJet(NoInit) {}
 
-  // Column j of a matrix from its diagonal down (the part of h that is kept), or the
-  // matching rows j.. of a vector.
+  using Kernels = internal::HessianJetKernelsFor<N>;
   template <typename M>
-  static auto low(M& m, int j) {
-    if constexpr (N == 1)  // all of it, fixed-size: GCC 12 sees packets past a 1-long tail
-      return m.template topLeftCorner<1, 1>();
-    else if constexpr (M::ColsAtCompileTime == 1)
-      return m.tail(N - j);
-    else
-      return m.col(j).tail(N - j);
-  }
+  static auto low(M& m, int j) { return internal::lowerPart<N>(m, j); }
+
   template <typename Pred>
   static bool anyLower(const Matrix& m, const Pred& pred) {
     for (int j = 0; j < N; ++j)
@@ -413,63 +392,31 @@ struct HessianJet {
     return false;
   }
 
-  // The kernels write h column by column (from the diagonal down), then v, then a, and
-  // read column j of f.h and g.h only to write column j of r.h, so r may alias f or g
-  // (x *= x is correct). A column loop with f.v(j), g.v(j) held in registers measured
-  // 10 % faster on the bat plant than Eigen's fused lazyProduct, which reloads them per
-  // packet (it cannot rule out r.h aliasing f.v). The lower triangle alone is 78 of the
-  // 144 entries for N = 12.
-  static void product(const HessianJet& f, const HessianJet& g, HessianJet& r) {
-    for (int j = 0; j < N; ++j) {
-      const double fj = f.v(j), gj = g.v(j);
-      low(r.h, j) = f.a * low(g.h, j) + g.a * low(f.h, j) + (low(f.v, j) * gj + low(g.v, j) * fj);
-    }
-    r.v = f.a * g.v + g.a * f.v;
-    r.a = f.a * g.a;
-  }
-  // q = f / g directly: f = q g differentiated twice, solved for q's terms.
-  static void quotient(const HessianJet& f, const HessianJet& g, HessianJet& q) {
-    const double inv = 1.0 / g.a, qa = f.a / g.a;
-    const Vector qv = (f.v - qa * g.v) * inv;
-    for (int j = 0; j < N; ++j) {
-      const double qj = qv(j), gj = g.v(j);
-      low(q.h, j) = (low(f.h, j) - qa * low(g.h, j) - (low(qv, j) * gj + low(g.v, j) * qj)) * inv;
-    }
-    q.v = qv;
-    q.a = qa;
-  }
+  // The kernels (hessian_jet_kernels.h) write r.h's lower triangle, then r.v, then r.a,
+  // so r may alias f or g (x *= x is correct).
+  static void product(const HessianJet& f, const HessianJet& g, HessianJet& r) { Kernels::product(f, g, r); }
+  static void quotient(const HessianJet& f, const HessianJet& g, HessianJet& q) { Kernels::quotient(f, g, q); }
   // phi linear in f (phi'' = 0): no outer product to form.
   static HessianJet linear(const HessianJet& f, double value, double d1) {
     HessianJet r{NoInit()};
-    for (int j = 0; j < N; ++j) low(r.h, j) = d1 * low(f.h, j);
-    r.v = d1 * f.v;
-    r.a = value;
+    Kernels::scale(f, d1, value, r);
     return r;
   }
   static HessianJet shifted(const HessianJet& f, double value) {
     HessianJet r{NoInit()};
-    for (int j = 0; j < N; ++j) low(r.h, j) = low(f.h, j);
-    r.v = f.v;
+    Kernels::copy(f, r);
     r.a = value;
     return r;
   }
   static HessianJet unary(const HessianJet& f, double value, double d1, double d2) {
     HessianJet r{NoInit()};
-    for (int j = 0; j < N; ++j) low(r.h, j) = d1 * low(f.h, j) + d2 * (low(f.v, j) * f.v(j));
-    r.v = d1 * f.v;
-    r.a = value;
+    Kernels::unary(f, value, d1, d2, r);
     return r;
   }
   static HessianJet binary(const HessianJet& f, const HessianJet& g, double value, double df,
                            double dg, double dff, double dfg, double dgg) {
     HessianJet r{NoInit()};
-    for (int j = 0; j < N; ++j) {
-      const double fj = f.v(j), gj = g.v(j);
-      low(r.h, j) = df * low(f.h, j) + dg * low(g.h, j) + dff * (low(f.v, j) * fj) + dgg * (low(g.v, j) * gj) +
-                    dfg * (low(f.v, j) * gj + low(g.v, j) * fj);
-    }
-    r.v = df * f.v + dg * g.v;
-    r.a = value;
+    Kernels::binary(f, g, value, df, dg, dff, dfg, dgg, r);
     return r;
   }
 };
