@@ -65,10 +65,16 @@ struct HessianJetKernels {
   static void columns(F&& f) { forEachColumn<N, kUnrolled>(f); }
   template <typename M, typename J>
   static auto* column(M& m, J j) { return m.data() + int(j) * N; }
-  /// r.h(i, j) = entry(i) for the rows i >= j.
+  /// r.h(i, j) = entry(i) for the rows i >= j. entry(i) reads the arguments' entries i
+  /// only, so writing out[i] can change no later entry(k), even with r an argument: the
+  /// pragma says so, and spares the compiler's run-time overlap checks, a fifth of the
+  /// product's instructions.
   template <typename J, typename Entry>
   static void setColumn(Jet& r, J j, const Entry& entry) {
     double* out = column(r.h, j);
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC ivdep
+#endif
     for (int i = int(j); i < N; ++i) out[i] = entry(i);
   }
 
