@@ -29,7 +29,7 @@
 //     allocates. A functor's 6 x 6 matrix of them and its LLT take a few hundred KB of
 //     STACK: call it on a thread with a normal (MB-sized) stack.
 //  4. Cost grows as N^2 per operation (a Jacobian's as N): the bat plant's Hessian
-//     (N = 18) costs about 6 of its Jacobians (28.3 against 5.0 us, benchmarks/README.md).
+//     (N = 18) costs about 5 of its Jacobians (25.2 against 5.0 us, benchmarks/README.md).
 //  5. Non-smooth functions give the derivatives of the branch taken, also on the kink or
 //     jump itself: abs (zero second derivative, also at 0; slope sign(f.a), so -1 at -0),
 //     comparisons and branches; floor and ceil (zero derivatives); fmax, fmin (at a tie
