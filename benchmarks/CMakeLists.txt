@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 
-add_executable(coopt_benchmarks bat_benchmark.cpp tasks_benchmark.cpp)
+add_executable(coopt_benchmarks bat_benchmark.cpp hessian_jet_benchmark.cpp tasks_benchmark.cpp)
 target_link_libraries(coopt_benchmarks
   PRIVATE coopt::problems coopt::core benchmark::benchmark_main coopt_warnings)
 
