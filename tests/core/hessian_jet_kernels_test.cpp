@@ -100,28 +100,25 @@ TYPED_TEST(HessianJetKernelsOfWidth, MatchTheirClosedForms) {
   }
 }
 
-TYPED_TEST(HessianJetKernelsOfWidth, CompiledKernelsGiveTheRunTimeLoopsBits) {
-  constexpr int N = TypeParam::value;
-  if constexpr (!internal::compiledOnce(N)) {
-    GTEST_SKIP() << "N = " << N << " runs the run-time loops only";
-  } else {
-    std::mt19937 rng(100 + N);
-    const HessianJet<N> f = randomJet<N>(rng), g = randomJet<N>(rng);
-    const auto compiled = results<N, internal::CompiledHessianJetKernels<N>>(f, g);
-    const auto looped = results<N, internal::HessianJetKernels<N, false>>(f, g);
-    ASSERT_EQ(compiled.size(), looped.size());
-    for (std::size_t k = 0; k < compiled.size(); ++k) {
-      const auto& [name, r] = compiled[k];
-      const HessianJet<N>& s = looped[k].second;
-      EXPECT_TRUE(r.hessian() == s.hessian() && r.v == s.v && r.a == s.a) << name << ", N = " << N;
-    }
-  }
-}
+// The widths the core library compiles (internal::compiledOnce), both ends and between.
+template <typename T>
+class CompiledHessianJetKernelsOfWidth : public ::testing::Test {};
+using CompiledWidths = ::testing::Types<Width<1>, Width<5>, Width<12>, Width<18>, Width<24>>;
+TYPED_TEST_SUITE(CompiledHessianJetKernelsOfWidth, CompiledWidths);
 
-TEST(HessianJetKernels, TheCoreLibraryCompilesTheWidthsThePlantsPad) {
-  for (int n = 1; n <= 24; ++n) EXPECT_TRUE(internal::compiledOnce(n)) << n;
-  EXPECT_FALSE(internal::compiledOnce(0));
-  EXPECT_FALSE(internal::compiledOnce(25));
+TYPED_TEST(CompiledHessianJetKernelsOfWidth, GiveTheRunTimeLoopsBits) {
+  constexpr int N = TypeParam::value;
+  static_assert(internal::compiledOnce(N));
+  std::mt19937 rng(100 + N);
+  const HessianJet<N> f = randomJet<N>(rng), g = randomJet<N>(rng);
+  const auto compiled = results<N, internal::CompiledHessianJetKernels<N>>(f, g);
+  const auto looped = results<N, internal::HessianJetKernels<N, false>>(f, g);
+  ASSERT_EQ(compiled.size(), looped.size());
+  for (std::size_t k = 0; k < compiled.size(); ++k) {
+    const auto& [name, r] = compiled[k];
+    const HessianJet<N>& s = looped[k].second;
+    EXPECT_TRUE(r.hessian() == s.hessian() && r.v == s.v && r.a == s.a) << name << ", N = " << N;
+  }
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ void forEachColumn(F&& f) {
 /// The kernels, written once for both kinds of column loop. Each writes column j of r.h
 /// entry by entry over raw pointers: with j a compile-time constant the loop's bounds are
 /// too, and the compiler vectorises and unrolls it without an Eigen expression type per
-/// column and width (those took 147 s to compile for the six widths).
+/// column and width (as Eigen segments, the widths 4, 8, ..., 24 alone took 147 s to compile).
 template <int N, bool kUnrolled>
 struct HessianJetKernels {
   using Jet = HessianJet<N>;
