@@ -23,6 +23,7 @@ void DesignCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& 
   // share a knot, p and (with equal steps) the step: each shared pair is one entry.
   const int cols = defect_->jacobianCols(), w = s_ * stride();
   std::unordered_map<long long, int> index;
+  index.reserve(static_cast<size_t>(numIntervals()) * cols * (cols + 1) / 2);
   hess_rows_.clear();
   hess_cols_.clear();
   hess_index_.assign(numIntervals(), {});
