@@ -87,10 +87,13 @@ def test_a_warm_start_from_a_result_is_the_command_lines_init(cli, tmp_path):
     expected = without_timing(read(tmp_path / "second" / "solution.json"))
     assert without_timing(from_memory.document) == expected and without_timing(from_file.document) == expected
     # 11 knots' multipliers do not index the 41-knot NLP: they are carried to its mesh.
+    # They belong to another mesh's optimum, which misses this mesh's defects: a moved start.
     assert from_memory.start == {"warm": True, "near_optimum": True, "with_multipliers": True,
-                                 "multipliers_mapped": True, "multipliers_unused": False, "fell_back": False}
+                                 "multipliers_mapped": True, "moved": True, "multipliers_unused": False,
+                                 "fell_back": False}
     assert first.start == {"warm": False, "near_optimum": False, "with_multipliers": False,
-                           "multipliers_mapped": False, "multipliers_unused": False, "fell_back": False}
+                           "multipliers_mapped": False, "moved": False, "multipliers_unused": False,
+                           "fell_back": False}
 
 
 def test_load_reads_back_the_same_bits(tmp_path):

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -144,6 +145,47 @@ TEST(IpoptSolver, ReturnsTheMultipliersAsSensitivities) {
   EXPECT_NEAR(slope, -r.upper_bound_multipliers(1), 1e-5);
 }
 
+// The capped projection with a row z0 + z1 = rhs of its own and a start of its own.
+class CappedFrom final : public Projection {
+ public:
+  CappedFrom(double rhs, Eigen::Vector2d start) : Projection(rhs), start_(std::move(start)) {}
+  void variableBounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    Projection::variableBounds(lo, hi);
+    hi(1) = 0.5;
+  }
+  Eigen::VectorXd initialPoint() const override { return start_; }
+
+ private:
+  Eigen::Vector2d start_;
+};
+
+// A start with multipliers that meets the constraints is taken as the NLP's own optimum and
+// kept there; the optimum of rhs = 1 started at rhs = 1.5 misses its row by 0.5: a moved
+// start, which ends at the closed form z = (rhs - 0.5, 0.5) all the same.
+TEST(IpoptSolver, AStartThatMissesTheConstraintsIsAMovedStart) {
+  CappedFrom first(1.0, {0.0, -0.5});
+  const SolverResult r = IpoptSolver().solve(first);
+  ASSERT_TRUE(isSuccess(r.status)) << r.message;
+  EXPECT_EQ(r.dual_start, DualStart::kNone);
+  const NlpMultipliers duals{r.constraint_multipliers, r.lower_bound_multipliers, r.upper_bound_multipliers};
+  CappedFrom same(1.0, r.z);
+  const SolverResult again = IpoptSolver().solve(same, {}, &duals);
+  ASSERT_TRUE(isSuccess(again.status)) << again.message;
+  EXPECT_EQ(again.dual_start, DualStart::kAtOptimum);
+  EXPECT_LE(again.iterations, 1);
+  EXPECT_NEAR((again.z - r.z).cwiseAbs().maxCoeff(), 0.0, 1e-8);
+  CappedFrom moved(1.5, r.z);
+  const SolverResult there = IpoptSolver().solve(moved, {}, &duals);
+  ASSERT_TRUE(isSuccess(there.status)) << there.message;
+  EXPECT_EQ(there.dual_start, DualStart::kMoved);
+  EXPECT_NEAR(there.z(0), 1.0, 1e-6);
+  EXPECT_NEAR(there.z(1), 0.5, 1e-6);
+  // A violation up to warm_start.feasible still counts as the optimum's own.
+  IpoptOptions lenient;
+  lenient.warm_start.feasible = 1.0;
+  EXPECT_EQ(IpoptSolver(lenient).solve(moved, {}, &duals).dual_start, DualStart::kAtOptimum);
+}
+
 TEST(IpoptSolver, RawOptionsAreTypedAndChecked) {
   Projection nlp(1.0);
   IpoptOptions o;
@@ -194,6 +236,17 @@ TEST(IpoptOptions, ValidationNamesTheField) {
   o = IpoptOptions{};
   o.mumps_mem_percent = 0;  // Ipopt's doubling on a MUMPS shortage would never grow it
   EXPECT_THROW(IpoptSolver{o}, std::invalid_argument);
+  o = IpoptOptions{};
+  o.warm_start.feasible = -1.0;
+  EXPECT_THROW(IpoptSolver{o}, std::invalid_argument);
+  for (const double push : {0.0, 0.6, std::nan("")}) {  // Ipopt's pushes are in (0, 0.5]
+    o = IpoptOptions{};
+    o.warm_start.push = push;
+    EXPECT_THROW(IpoptSolver{o}, std::invalid_argument) << push;
+    o = IpoptOptions{};
+    o.warm_start.moved_push = push;
+    EXPECT_THROW(IpoptSolver{o}, std::invalid_argument) << push;
+  }
   for (int order : {-1, 8}) {  // MUMPS's orderings are 0 to 7
     o = IpoptOptions{};
     o.mumps_pivot_order = order;

@@ -45,12 +45,20 @@ TEST(WarmStart, TheBatOn161KnotsFromIts81KnotOptimumTakesAHandfulOfIterations) {
   EXPECT_GT(cold.solver.iterations, fine.solver.iterations);
   EXPECT_NEAR(fine.solver.objective / cold.solver.objective, 1.0, 1e-5);
   // With the 81-knot multipliers carried to 161 knots: fewer iterations, the same optimum.
+  // They miss the finer mesh's defects, so Ipopt starts them as a moved start (its adaptive
+  // barrier), which ends nearer the NLP's optimum than a tol of 1e-8 leaves the others:
+  // 1.5e-8 from 161 knots' 265.783408 ms at tol 1e-12, where fine is 1.6e-6 above it.
   warm.warm_multipliers = coarse.multipliers;
   const SolveReport dual = solve(p, warm);
   ASSERT_TRUE(dual.good()) << dual.solver.message;
-  EXPECT_TRUE(dual.start.with_multipliers && dual.start.multipliers_mapped);
+  EXPECT_TRUE(dual.start.with_multipliers && dual.start.multipliers_mapped && dual.start.moved);
   EXPECT_LT(dual.solver.iterations, fine.solver.iterations);
-  EXPECT_NEAR(dual.solver.objective / fine.solver.objective, 1.0, 1e-9);
+  SolveOptions tight = withKnots(p, 161);
+  tight.ipopt.tolerance = 1e-12;
+  const SolveReport exact = solve(p, tight);
+  ASSERT_TRUE(exact.solver.converged());
+  EXPECT_NEAR(dual.solver.objective / exact.solver.objective, 1.0, 1e-7);
+  EXPECT_NEAR(fine.solver.objective / exact.solver.objective, 1.0, 1e-5);
 }
 
 // Three iterations are too few from anywhere: the warm solve fails, the fallback from the
@@ -110,6 +118,7 @@ TEST(WarmStart, TheBatFromItsOwnOptimumAndMultipliersConvergesInAFewIterations) 
   EXPECT_TRUE(warm.start.with_multipliers);
   EXPECT_FALSE(warm.start.multipliers_unused);
   EXPECT_FALSE(warm.start.fell_back);
+  EXPECT_FALSE(warm.start.moved);  // it meets its own constraints: kept where it is
   EXPECT_LE(warm.solver.iterations, 3);
   EXPECT_LT(warm.solver.iterations, cold.solver.iterations);
   EXPECT_NEAR(warm.trajectory.duration() / cold.trajectory.duration(), 1.0, 1e-9);
@@ -138,7 +147,9 @@ TEST(WarmStart, MultipliersOfAnotherMeshAreCarriedToItAndTheReportSaysSo) {
   EXPECT_TRUE(with.start.with_multipliers && with.start.multipliers_mapped);
   EXPECT_FALSE(with.start.multipliers_unused || without.start.multipliers_unused || without.start.multipliers_mapped);
   EXPECT_LE(with.solver.iterations, without.solver.iterations);
-  EXPECT_NEAR(with.solver.objective / without.solver.objective, 1.0, 1e-9);
+  // The same optimum to the solver's tolerance: a tol of 1e-8 leaves t_f up to 6e-8 above
+  // the 31-knot NLP's (1.41526229 s at tol 1e-12), and the two starts stop 2e-8 apart.
+  EXPECT_NEAR(with.solver.objective / without.solver.objective, 1.0, 1e-7);
   // A layout this problem cannot have (a tampered file's): not used, and no throw.
   SolveOptions bad = warmFrom(coarse, withKnots(p, 31));
   bad.warm_multipliers->layout.collocation.knots = 1;

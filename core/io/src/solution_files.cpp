@@ -185,6 +185,7 @@ json toJson(const SolveReport& s) {
                 {"near_optimum", s.start.near_optimum},
                 {"with_multipliers", s.start.with_multipliers},
                 {"multipliers_mapped", s.start.multipliers_mapped},
+                {"moved", s.start.moved},
                 {"multipliers_unused", s.start.multipliers_unused},
                 {"fell_back", s.start.fell_back}};
   if (s.start.fell_back)

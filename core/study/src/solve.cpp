@@ -153,6 +153,7 @@ SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& opti
     r.derivatives_at_start = checkDerivatives(nlp, z0, 1.0, checkMultipliers(nlp.numConstraints()), options.derivative_check);
 
   const SolverResult result = IpoptSolver(options.ipopt).solve(nlp, options.stop, duals);
+  r.start.moved = result.dual_start == DualStart::kMoved;
   reportPoint(problem, nlp, result, layout, options, r);
   return r;
 }
@@ -192,6 +193,7 @@ SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options)
   again.start.with_multipliers = r.start.with_multipliers;
   again.start.multipliers_unused = r.start.multipliers_unused;
   again.start.multipliers_mapped = r.start.multipliers_mapped;
+  again.start.moved = r.start.moved;
   again.start.warm_status = r.solver.status;
   again.start.warm_iterations = r.solver.iterations;
   again.start.warm_wall_time = r.solver.wall_time;

@@ -27,6 +27,15 @@ void validate(const IpoptOptions& o) {
   if (o.mumps_pivot_order < 0 || o.mumps_pivot_order > 7)
     throw std::invalid_argument("ipopt mumps_pivot_order must be 0 to 7 (got " +
                                 std::to_string(o.mumps_pivot_order) + ")");
+  if (!(o.warm_start.feasible >= 0.0) || !std::isfinite(o.warm_start.feasible))
+    throw std::invalid_argument("ipopt warm_start.feasible must be >= 0 and finite (got " +
+                                std::to_string(o.warm_start.feasible) + ")");
+  // Ipopt takes pushes in (0, 0.5]: its bound fractions are of the distance between two bounds.
+  for (const auto& [name, push] : {std::pair<const char*, double>{"push", o.warm_start.push},
+                                   {"moved_push", o.warm_start.moved_push}})
+    if (!(push > 0.0 && push <= 0.5))
+      throw std::invalid_argument(std::string("ipopt warm_start.") + name + " must be in (0, 0.5] (got " +
+                                  std::to_string(push) + ")");
   // Ipopt aborts the whole process (no status to catch) when it cannot load HSL's MC19,
   // which this scaling needs and Debian's Ipopt lacks; refuse it here instead.
   for (const auto& [name, value] : o.raw)

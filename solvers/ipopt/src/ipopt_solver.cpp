@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 #include <IpIpoptApplication.hpp>
@@ -12,9 +13,6 @@
 
 namespace coopt {
 namespace {
-
-// How far a warm start with multipliers pushes its point and duals into the bounds' interior.
-constexpr double kWarmStartPush = 1e-9;
 
 SolverStatus fromIpopt(Ipopt::ApplicationReturnStatus s) {
   using A = Ipopt::ApplicationReturnStatus;
@@ -71,6 +69,20 @@ bool proposedScaling(const Nlp& nlp, ScaleFactors& factors) {
          usable(factors.constraints);
 }
 
+// The largest violation of the constraints where Ipopt starts: nlp.initialPoint() moved
+// into the variables' bounds (as Ipopt moves it); infinite where they cannot be evaluated.
+double startViolation(Nlp& nlp) {
+  Eigen::VectorXd lo(nlp.numVariables()), hi(nlp.numVariables());
+  nlp.variableBounds(lo, hi);
+  const Eigen::VectorXd z = nlp.initialPoint().cwiseMax(lo).cwiseMin(hi);
+  Eigen::VectorXd g(nlp.numConstraints()), g_lo(nlp.numConstraints()), g_hi(nlp.numConstraints());
+  nlp.constraintBounds(g_lo, g_hi);
+  if (!z.allFinite() || !nlp.constraints(z.data(), g.data()) || !g.allFinite())
+    return std::numeric_limits<double>::infinity();
+  if (g.size() == 0) return 0.0;
+  return (g_lo - g).cwiseMax(g - g_hi).cwiseMax(0.0).maxCoeff();
+}
+
 // Ipopt's nlp_scaling_method in coopt's words (IpoptOptions::scaling).
 std::string scalingName(const std::string& method) {
   if (method == "user-scaling") return "auto";
@@ -120,15 +132,20 @@ SolverResult IpoptSolver::solve(Nlp& nlp, const StopToken& stop, const NlpMultip
     // once to the same t_f (4e-16 apart); 1e-8 to 1e-5 take 2 to 9 iterations to a point
     // up to 1.4e-6 below it. That point is no other optimum: it is nearer the NLP's own,
     // which a tol of 1e-8 stops short of (docs/performance.md, 265.794721 ms at tol 1e-12).
-    // Pushes of 1e-5 (mu_init 1e-6) cut the bat's sweep from a median of 24 iterations a
-    // point to 16 but slow its Pareto front (9-12 to 10-15): 1e-9 keeps a re-solve where
-    // it was.
+    // A start from another problem's optimum is no optimum here, and pushes of 1e-9 pin it
+    // to bounds it must leave: Ipopt's monotone barrier from 1e-7 then crawls, each step cut
+    // short where the next bound is met (the bat's sweep: 13 to 35 iterations a point).
+    const bool moved = !(startViolation(nlp) <= options_.warm_start.feasible);
+    const double push = moved ? options_.warm_start.moved_push : options_.warm_start.push;
     app->Options()->SetStringValue("warm_start_init_point", "yes");
-    app->Options()->SetNumericValue("warm_start_bound_push", kWarmStartPush);
-    app->Options()->SetNumericValue("warm_start_bound_frac", kWarmStartPush);
-    app->Options()->SetNumericValue("warm_start_slack_bound_push", kWarmStartPush);
-    app->Options()->SetNumericValue("warm_start_slack_bound_frac", kWarmStartPush);
-    app->Options()->SetNumericValue("warm_start_mult_bound_push", kWarmStartPush);
+    for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                             "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+      app->Options()->SetNumericValue(name, push);
+    if (moved) {
+      app->Options()->SetStringValue("mu_strategy", "adaptive");
+      app->Options()->SetStringValue("mu_oracle", "probing");
+    }
+    result.dual_start = moved ? DualStart::kMoved : DualStart::kAtOptimum;
   }
   for (const auto& [name, value] : options_.raw) {
     const std::string error = setRawOption(*app, name, value);

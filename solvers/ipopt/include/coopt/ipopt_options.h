@@ -7,6 +7,23 @@
 
 namespace coopt {
 
+/// How a start with multipliers (IpoptSolver::solve's duals) begins. A start that already
+/// meets the constraints to `feasible` is taken as this NLP's own optimum (a re-solve, --init
+/// of the same problem): it is pushed off its bounds by `push` and stays where it is. One
+/// that violates them more is a nearby problem's optimum (a sweep's neighbour, a coarser
+/// mesh's): pushed by `moved_push`, under Ipopt's adaptive barrier with Mehrotra's probing,
+/// so that the bounds whose activity changes let go within a few iterations. On the bat's
+/// sweep of alpha_m that took a median of 14 iterations a point where the monotone barrier
+/// from 1e-7 took 24 (docs/performance.md).
+struct IpoptWarmStart {
+  /// The largest constraint violation (unscaled, as Ipopt's constr_viol_tol) of a start taken as this NLP's optimum.
+  double feasible = 1e-4;
+  /// Ipopt's warm_start_bound_push, _bound_frac, _slack_bound_push, _slack_bound_frac and _mult_bound_push for such a start.
+  double push = 1e-9;
+  /// The same five for a start that violates the constraints.
+  double moved_push = 3e-5;
+};
+
 struct IpoptOptions {
   /// Relative convergence tolerance (Ipopt "tol").
   double tolerance = 1e-8;
@@ -37,6 +54,8 @@ struct IpoptOptions {
   /// MUMPS's fill-reducing ordering (Ipopt "mumps_pivot_order"): 7 lets MUMPS choose, 0 is
   /// AMD, 5 METIS; 0 to 7. METIS may order the same matrix differently run to run.
   int mumps_pivot_order = 7;
+  /// How a start with multipliers begins (see IpoptWarmStart).
+  IpoptWarmStart warm_start;
   /// Ipopt's console output, 0 (silent) to 12.
   int print_level = 0;
   /// Any Ipopt option by name, value as text, applied after the fields above.

@@ -11,8 +11,9 @@
 //  3. An option Ipopt rejects (unknown name, wrong type or value) ends the solve with
 //     kInvalidOption and a message naming the option; it never throws.
 //  4. Multipliers to start from (coopt/nlp_multipliers.h) turn on Ipopt's
-//     warm_start_init_point with small pushes off the bounds (a raw option still wins);
-//     they are only worth giving with a primal point near the optimum they belong to.
+//     warm_start_init_point, begun as IpoptOptions::warm_start says (a raw option still
+//     wins; SolverResult::dual_start says which); they are only worth giving with a primal
+//     point near the optimum they belong to.
 #pragma once
 
 #include <string>
@@ -27,6 +28,13 @@
 
 namespace coopt {
 
+/// How Ipopt began from given multipliers (IpoptWarmStart).
+enum class DualStart {
+  kNone,       ///< none given: Ipopt's own start of the duals
+  kAtOptimum,  ///< the start met the constraints: small pushes, the barrier as set
+  kMoved,      ///< it violated them: larger pushes, the adaptive barrier
+};
+
 /// The result of a solve: how it ended and what it cost (SolverStats, which reports keep),
 /// with the last iterate and its multipliers (which only the transcription can interpret).
 struct SolverResult : SolverStats {
@@ -35,6 +43,7 @@ struct SolverResult : SolverStats {
   /// z_lower, z_upper >= 0: at an optimum, dF*/d(lower bound) = z_lower and
   /// dF*/d(upper bound) = -z_upper, dF*/d(g_l or g_u of an active row) = -lambda.
   Eigen::VectorXd lower_bound_multipliers, upper_bound_multipliers, constraint_multipliers;
+  DualStart dual_start = DualStart::kNone;
 };
 
 class IpoptSolver {

@@ -94,6 +94,10 @@ struct StartRecord {
   /// with_multipliers, carried from another mesh of the same transcription
   /// (coopt/multiplier_places.h).
   bool multipliers_mapped = false;
+  /// with_multipliers, at a point that violates this problem's constraints (a nearby
+  /// problem's optimum, not this one's): Ipopt began it with larger pushes off the bounds
+  /// and its adaptive barrier (coopt/ipopt_options.h, IpoptWarmStart).
+  bool moved = false;
   /// Multipliers were given but not used: of another layout (another mesh, say), or with a
   /// start that is no nearby optimum. The duals started as Ipopt starts them.
   bool multipliers_unused = false;
