@@ -59,6 +59,13 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const Col
 }
 
 DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options,
+                                     WithoutHessian)
+    : DesignCollocation(problem, options, PatternsLater()) {
+  with_hessian_ = false;
+  derivePatterns(false);
+}
+
+DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options,
                                      PatternsLater)
     : problem_(transcribe(problem, options)),
       original_(problem),
@@ -433,6 +440,7 @@ void DesignCollocation::addNodeHessian(const double* z, int n, Worker& worker) {
 }
 
 bool DesignCollocation::hessianValues(const double* z, double sigma, const double* lambda, double* values) {
+  if (!with_hessian_) return false;
   if (!updateNodes(z, true)) return false;
   // Each interval's own terms, the weights of its nodes' terms in its own slots ...
   pool_->run(numIntervals(), [&](int begin, int end, int k) {

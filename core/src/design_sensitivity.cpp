@@ -45,7 +45,8 @@ std::vector<ParameterSensitivity> constantSensitivities(const TrajectoryProblem&
   std::shared_ptr<const Plant> promoted_plant = problem.plant->withConstantsAsParameters();
   if (!promoted_plant) return {};
   const TrajectoryProblem q = withConstantsAsParameters(problem, promoted_plant);
-  DesignCollocation promoted(q, nlp.options());
+  const DesignCollocation::WithoutHessian jacobian_only;  // one Jacobian is all it evaluates
+  DesignCollocation promoted(q, nlp.options(), jacobian_only);
   const Eigen::VectorXd c = problem.plant->constantValues();
   Trajectory t = nlp.trajectory(z);
   t.p.conservativeResize(t.p.size() + c.size());

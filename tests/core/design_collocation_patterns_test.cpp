@@ -148,3 +148,30 @@ TEST(DesignCollocationPatterns, BatPatternSizes) {
 
 }  // namespace
 }  // namespace coopt
+
+namespace coopt {
+namespace {
+
+// Built WithoutHessian (for one Jacobian: the model constants' sensitivities), the NLP has
+// the same Jacobian pattern and values as the whole one, and says it has no Hessian.
+TEST(DesignCollocationPatterns, WithoutTheHessianTheJacobianIsTheSame) {
+  const TrajectoryProblem problem = bat_perch::makeProblem();
+  DesignCollocation whole(problem, problem.defaults);
+  DesignCollocation jacobian_only(problem, problem.defaults, DesignCollocation::WithoutHessian{});
+  EXPECT_TRUE(whole.hasHessian());
+  EXPECT_FALSE(jacobian_only.hasHessian());
+  EXPECT_TRUE(jacobian_only.hessianRows().empty());
+  ASSERT_EQ(jacobian_only.jacobianRows(), whole.jacobianRows());
+  ASSERT_EQ(jacobian_only.jacobianCols(), whole.jacobianCols());
+  const Eigen::VectorXd z = whole.initialPoint();
+  std::vector<double> a(whole.jacobianRows().size()), b(a.size());
+  ASSERT_TRUE(whole.jacobianValues(z.data(), a.data()));
+  ASSERT_TRUE(jacobian_only.jacobianValues(z.data(), b.data()));
+  EXPECT_EQ(a, b);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(whole.numConstraints());
+  std::vector<double> h(whole.hessianRows().size());
+  EXPECT_FALSE(jacobian_only.hessianValues(z.data(), 1.0, lambda.data(), h.data()));
+}
+
+}  // namespace
+}  // namespace coopt

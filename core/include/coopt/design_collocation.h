@@ -53,6 +53,11 @@ class DesignCollocation final : public Nlp {
   /// With the problem's own defaults (knots, formulation, steps, quadrature).
   explicit DesignCollocation(const TrajectoryProblem& problem)
       : DesignCollocation(problem, problem.defaults) {}
+  /// Without the Hessian's pattern, most of the construction: for the constraints and their
+  /// Jacobian alone (the model constants' sensitivities, coopt/design_sensitivity.h).
+  /// hasHessian() is false and hessianValues() fails.
+  struct WithoutHessian {};
+  DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options, WithoutHessian);
   ~DesignCollocation() override;
   DesignCollocation(const DesignCollocation&) = delete;
   DesignCollocation& operator=(const DesignCollocation&) = delete;
@@ -82,7 +87,7 @@ class DesignCollocation final : public Nlp {
   /// p and its step, without the entries that are structurally zero (derived at construction
   /// from the plant's and costs' traced patterns, design_collocation_patterns.cpp); the plant's weighted Hessian is evaluated once per node,
   /// with the weights of every term that touches it.
-  bool hasHessian() const override { return true; }
+  bool hasHessian() const override { return with_hessian_; }
   const std::vector<int>& hessianRows() const override { return hess_rows_; }
   const std::vector<int>& hessianCols() const override { return hess_cols_; }
   bool hessianValues(const double* z, double sigma, const double* lambda, double* values) override;
@@ -203,7 +208,7 @@ class DesignCollocation final : public Nlp {
   void buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep);
   // Both patterns without the structural zeros, from the plant's and costs' patterns
   // (Plant::dynamicsPattern, RunningCost::pattern, FinalCost::pattern); dense if that fails.
-  void derivePatterns();
+  void derivePatterns(bool with_hessian = true);
   // The stand-ins' analysis derivePatterns() uses, done once per structure in a process.
   struct StandInPatterns;
   std::shared_ptr<const StandInPatterns> analyseStandIn() const;
@@ -231,6 +236,7 @@ class DesignCollocation final : public Nlp {
   std::unique_ptr<IntervalDefect> defect_;
   int knots_, s_, nodes_, nx_, nu_, np_, base_nx_, num_steps_, num_vars_, num_cons_;
   int defect_rows_, initial_rows_, final_rows_;
+  bool with_hessian_ = true;  // false: built WithoutHessian
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<std::pair<int, int>> interval_jacobian_entries_;  // (row, col), row by row
   std::vector<int> hess_rows_, hess_cols_;

@@ -27,7 +27,8 @@
 // no pass is added for them.
 //
 // Warm passes start from the pass before as a nearby optimum (WarmStartKind::
-// kNearbyOptimum, coopt/study/solve.h): Ipopt's barrier starts at 1e-7, not at its default
+// kNearbyOptimum, coopt/study/solve.h; with the pass's multipliers carried over, a moved
+// start under Ipopt's adaptive barrier): Ipopt's barrier starts small, not at its default
 // 0.1, which would first push the point off every active bound and can land it on another
 // local optimum (the bat's 276.6 ms beside 265.8). A warm pass that fails, or whose
 // objective moves by more than branch_jump relative, is solved again from the problem's

@@ -44,8 +44,11 @@ namespace coopt::study {
 /// does, its barrier parameter at 0.1, which first pushes the point off every bound it rides.
 /// The optimum of a nearby problem or mesh (a sweep's neighbour, a coarser mesh's answer,
 /// --init) starts it at SolveOptions::warm_mu_init instead: the bat on 161 knots from its
-/// 81-knot optimum converges in 15 iterations to 265.78 ms, where 0.1 takes 58 to another
-/// optimum, 302.7 ms. A nearby start that fails is solved again from the problem's own guess
+/// 81-knot point alone converges in 15 iterations to 265.78 ms, where 0.1 takes 58 to another
+/// optimum, 302.7 ms. With multipliers (warm_multipliers) that start the duals too, a start
+/// that misses this problem's constraints (a neighbour's optimum, another mesh's) begins
+/// under Ipopt's adaptive barrier instead (IpoptWarmStart; StartRecord::moved): 10
+/// iterations there. A nearby start that fails is solved again from the problem's own guess
 /// with the options as given (SolveReport::start says so).
 enum class WarmStartKind { kGuess, kNearbyOptimum };
 
