@@ -107,8 +107,10 @@ struct HessianJet {
 
   HessianJet& operator+=(const HessianJet& g) { Kernels::add(*this, g, *this); return *this; }
   HessianJet& operator-=(const HessianJet& g) { Kernels::subtract(*this, g, *this); return *this; }
-  HessianJet& operator*=(const HessianJet& g) { product(*this, g, *this); return *this; }
-  HessianJet& operator/=(const HessianJet& g) { quotient(*this, g, *this); return *this; }
+  // The kernels (hessian_jet_kernels.h) write the result's lower triangle, then its
+  // gradient, then its value, so it may alias either argument (x *= x is correct).
+  HessianJet& operator*=(const HessianJet& g) { Kernels::product(*this, g, *this); return *this; }
+  HessianJet& operator/=(const HessianJet& g) { Kernels::quotient(*this, g, *this); return *this; }
   HessianJet& operator+=(double s) { a += s; return *this; }
   HessianJet& operator-=(double s) { a -= s; return *this; }
   HessianJet& operator*=(double s) { Kernels::scale(*this, s, a * s, *this); return *this; }
@@ -131,12 +133,12 @@ struct HessianJet {
   }
   friend HessianJet operator*(const HessianJet& f, const HessianJet& g) {
     HessianJet r{NoInit()};
-    product(f, g, r);
+    Kernels::product(f, g, r);
     return r;
   }
   friend HessianJet operator/(const HessianJet& f, const HessianJet& g) {
     HessianJet r{NoInit()};
-    quotient(f, g, r);
+    Kernels::quotient(f, g, r);
     return r;
   }
   friend HessianJet operator+(const HessianJet& f, double s) { return shifted(f, f.a + s); }
@@ -315,7 +317,7 @@ struct HessianJet {
   }
   friend HessianJet fma(const HessianJet& x, const HessianJet& y, const HessianJet& z) {
     HessianJet r{NoInit()};
-    product(x, y, r);
+    Kernels::product(x, y, r);
     Kernels::add(r, z, r);
     r.a = std::fma(x.a, y.a, z.a);  // x y + z rounded once
     return r;
@@ -392,10 +394,6 @@ struct HessianJet {
     return false;
   }
 
-  // The kernels (hessian_jet_kernels.h) write r.h's lower triangle, then r.v, then r.a,
-  // so r may alias f or g (x *= x is correct).
-  static void product(const HessianJet& f, const HessianJet& g, HessianJet& r) { Kernels::product(f, g, r); }
-  static void quotient(const HessianJet& f, const HessianJet& g, HessianJet& q) { Kernels::quotient(f, g, q); }
   // phi linear in f (phi'' = 0): no outer product to form.
   static HessianJet linear(const HessianJet& f, double value, double d1) {
     HessianJet r{NoInit()};
