@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "bat_perch/bat_perch.h"
+#include "coopt/study/problem_edit.h"
 #include "mass_rail/mass_rail.h"
 
 namespace coopt::study {
@@ -130,6 +131,36 @@ TEST(WarmStart, TheBatFromItsOwnOptimumAndMultipliersConvergesInAFewIterations) 
   ASSERT_TRUE(primal.solver.converged());
   EXPECT_FALSE(primal.start.with_multipliers);
   EXPECT_LT(warm.solver.iterations, primal.solver.iterations);
+}
+
+// Issue 21's sweep, one step of it: alpha_m fixed at 27.5 g, started from the 30 g optimum
+// and its multipliers. That start misses the new point's dynamics, so it is a moved start
+// (Ipopt's adaptive barrier; measured: 11 iterations, where the monotone barrier from 1e-7
+// took 13 and the problem's guess 42), and it ends at the optimum an independent cold solve
+// at tol 1e-12 reaches (272.129 ms), nearer it than the cold solve's tolerance leaves that.
+TEST(WarmStart, ASweepsNeighbourIsAMovedStartThatEndsAtTheColdOptimum) {
+  SolveSetup at30{bat_perch::makeProblem(), {}};
+  apply(edit::FixParameter{"alpha_m", 0.030}, at30);
+  const SolveReport from = solve(at30);
+  ASSERT_TRUE(from.solver.converged());
+  SolveSetup at275{bat_perch::makeProblem(), {}};
+  apply(edit::FixParameter{"alpha_m", 0.0275}, at275);
+  SolveSetup warm = at275;
+  warm.options = warmFrom(from, {});
+  const SolveReport r = solve(warm);
+  ASSERT_TRUE(r.solver.converged()) << r.solver.message;
+  EXPECT_TRUE(r.start.near_optimum && r.start.with_multipliers && r.start.moved);
+  EXPECT_FALSE(r.start.fell_back);
+  EXPECT_LE(r.solver.iterations, 15);
+  SolveSetup tight = at275;
+  tight.options.ipopt.tolerance = 1e-12;
+  const SolveReport exact = solve(tight);
+  ASSERT_TRUE(exact.solver.converged());
+  const SolveReport cold = solve(at275);
+  ASSERT_TRUE(cold.solver.converged());
+  const double warm_gap = std::abs(r.solver.objective / exact.solver.objective - 1.0);
+  EXPECT_LT(warm_gap, 1e-7);
+  EXPECT_LT(warm_gap, std::abs(cold.solver.objective / exact.solver.objective - 1.0));
 }
 
 // Multipliers of 21 knots index no row of 31 knots' NLP: they are carried to its mesh, to the
