@@ -51,7 +51,15 @@ NlpAdapter::NlpAdapter(Nlp& nlp, bool exact_hessian, const ScaleFactors* scaling
       stop_(std::move(stop)),
       start_(start),
       variable_scale_(scaling ? scaling->variables : Eigen::VectorXd::Ones(nlp.numVariables())),
-      physical_z_(nlp.numVariables()) {}
+      physical_z_(nlp.numVariables()) {
+  const std::vector<int>& jac_cols = nlp.jacobianCols();
+  jacobian_divisor_.resize(static_cast<Eigen::Index>(jac_cols.size()));
+  for (size_t k = 0; k < jac_cols.size(); ++k) jacobian_divisor_(k) = variable_scale_(jac_cols[k]);
+  if (!exact_hessian) return;
+  const std::vector<int>&rows = nlp.hessianRows(), &cols = nlp.hessianCols();
+  hessian_divisor_.resize(static_cast<Eigen::Index>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k) hessian_divisor_(k) = variable_scale_(rows[k]) * variable_scale_(cols[k]);
+}
 
 const double* NlpAdapter::physical(const Ipopt::Number* x) {
   physical_z_ = Eigen::Map<const Eigen::VectorXd>(x, physical_z_.size()).cwiseQuotient(variable_scale_);
@@ -134,8 +142,7 @@ bool NlpAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
   const ScopedTimer timer(evaluation_seconds_);
   return guarded([&] {
     if (!nlp_.jacobianValues(physical(x), values)) return false;
-    const std::vector<int>& cols = nlp_.jacobianCols();
-    for (Ipopt::Index k = 0; k < nele_jac; ++k) values[k] /= variable_scale_(cols[k]);
+    Eigen::Map<Eigen::VectorXd>(values, nele_jac).array() /= jacobian_divisor_.array();
     return true;
   });
 }
@@ -153,8 +160,7 @@ bool NlpAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
   const ScopedTimer timer(evaluation_seconds_);
   return guarded([&] {
     if (!nlp_.hessianValues(physical(x), obj_factor, lambda, values)) return false;
-    const std::vector<int>&rows = nlp_.hessianRows(), &cols = nlp_.hessianCols();
-    for (Ipopt::Index k = 0; k < nele_hess; ++k) values[k] /= variable_scale_(rows[k]) * variable_scale_(cols[k]);
+    Eigen::Map<Eigen::VectorXd>(values, nele_hess).array() /= hessian_divisor_.array();
     return true;
   });
 }

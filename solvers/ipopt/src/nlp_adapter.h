@@ -92,6 +92,9 @@ class NlpAdapter final : public Ipopt::TNLP {
   const NlpMultipliers* start_;
   bool stopped_ = false;
   Eigen::VectorXd variable_scale_, physical_z_;
+  // Each Jacobian and Hessian entry's divisor, d of its column and d_r d_c, laid out as the
+  // entries are: one contiguous division a call instead of gathering the scales per entry.
+  Eigen::VectorXd jacobian_divisor_, hessian_divisor_;
   Eigen::VectorXd final_z_, final_z_lower_, final_z_upper_, final_lambda_;
   double final_objective_ = 0.0;
   double evaluation_seconds_ = 0.0;
