@@ -62,7 +62,7 @@ DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const Col
                                      WithoutHessian)
     : DesignCollocation(problem, options, PatternsLater()) {
   with_hessian_ = false;
-  derivePatterns(false);
+  derivePatterns();
 }
 
 DesignCollocation::DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options,

@@ -197,7 +197,7 @@ std::shared_ptr<const DesignCollocation::StandInPatterns> DesignCollocation::ana
   return out;
 }
 
-void DesignCollocation::derivePatterns(bool with_hessian) {
+void DesignCollocation::derivePatterns() {
   const std::string key = standInKey(original_, options_, num_vars_, num_cons_);
   static KeyedCache<StandInPatterns> cache;  // thread-safe: it locks
   std::shared_ptr<const StandInPatterns> found = cache.find(key);
@@ -206,7 +206,7 @@ void DesignCollocation::derivePatterns(bool with_hessian) {
     cache.add(key, found);
   }
   if (found->dense) {  // interval_jacobian_entries_ is dense until replaced
-    if (with_hessian) buildHessianPattern({});
+    if (with_hessian_) buildHessianPattern({});
     buildJacobianPattern();
     return;
   }
@@ -224,7 +224,7 @@ void DesignCollocation::derivePatterns(bool with_hessian) {
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c)
       if (jacobian(r, c) != 0.0) interval_jacobian_entries_.emplace_back(r, c);
-  if (with_hessian) buildHessianPattern(hessian);
+  if (with_hessian_) buildHessianPattern(hessian);
   buildJacobianPattern();
 }
 

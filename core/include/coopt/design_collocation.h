@@ -208,7 +208,7 @@ class DesignCollocation final : public Nlp {
   void buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep);
   // Both patterns without the structural zeros, from the plant's and costs' patterns
   // (Plant::dynamicsPattern, RunningCost::pattern, FinalCost::pattern); dense if that fails.
-  void derivePatterns(bool with_hessian = true);
+  void derivePatterns();  // the Hessian's too unless built WithoutHessian
   // The stand-ins' analysis derivePatterns() uses, done once per structure in a process.
   struct StandInPatterns;
   std::shared_ptr<const StandInPatterns> analyseStandIn() const;

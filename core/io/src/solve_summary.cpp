@@ -183,15 +183,16 @@ void printSummary(std::ostream& out, const study::SolveReport& r) {
       out << "junction      " << c.what << (c.entering ? " reaches its bound" : " leaves its bound") << " at t = "
           << format("%.6g", c.time) << " s\n";
   }
-  const std::string duals =
-      std::string(r.start.multipliers_mapped   ? ", with its multipliers carried to this mesh"
-                  : r.start.with_multipliers   ? ", with its multipliers"
-                  : r.start.multipliers_unused ? ", its multipliers not used (another transcription or layout)"
-                                               : "") +
-      (r.start.moved ? "; it violates this problem's constraints: larger pushes, Ipopt's adaptive barrier" : "");
+  const char* duals = r.start.multipliers_mapped   ? ", with its multipliers carried to this mesh"
+                      : r.start.with_multipliers   ? ", with its multipliers"
+                      : r.start.multipliers_unused ? ", its multipliers not used (another transcription or layout)"
+                                                   : "";
   if (r.start.fell_back)
     out << "start         the warm start" << (r.start.with_multipliers ? " with its multipliers" : "") << " failed (" << statusName(r.start.warm_status) << ", "
         << r.start.warm_iterations << " iterations); solved again from the problem's guess\n";
+  else if (r.start.moved)
+    out << "start         warm, from a nearby optimum that misses this problem's constraints (larger pushes, "
+           "Ipopt's adaptive barrier)" << duals << "\n";
   else if (r.start.near_optimum)
     out << "start         warm, from an earlier optimum (a small barrier parameter)" << duals << "\n";
   else if (r.start.warm)

@@ -13,7 +13,7 @@ namespace coopt {
 /// that violates them more is a nearby problem's optimum (a sweep's neighbour, a coarser
 /// mesh's): pushed by `moved_push`, under Ipopt's adaptive barrier with Mehrotra's probing,
 /// so that the bounds whose activity changes let go within a few iterations. On the bat's
-/// sweep of alpha_m that took a median of 14 iterations a point where the monotone barrier
+/// sweep of alpha_m that took a median of 13 iterations a point where the monotone barrier
 /// from 1e-7 took 24 (docs/performance.md).
 struct IpoptWarmStart {
   /// The largest constraint violation (unscaled, as Ipopt's constr_viol_tol) of a start taken as this NLP's optimum.
