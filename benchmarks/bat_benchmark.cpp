@@ -13,7 +13,7 @@
 #include "bat_perch/bat_plant.h"
 #include "coopt/autodiff_plant.h"
 #include "coopt/collocation_options.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/plant.h"
 #include "coopt/trajectory_problem.h"
 
@@ -104,7 +104,7 @@ BENCHMARK(BM_BatAutoDiffHessian);
 // that differs from it in every entry by a relative 1e-9, so that alternating between the
 // two defeats the NLP's per-z knot cache without changing the work done.
 std::array<Eigen::VectorXd, 2> twoPoints(const coopt::TrajectoryProblem& problem,
-                                         const coopt::DesignCollocation& nlp) {
+                                         const coopt::PhaseCollocation& nlp) {
   coopt::Trajectory guess = problem.initial_guess(nlp.numKnots());
   guess.p = kAlpha;
   const Eigen::VectorXd z0 = nlp.pack(guess);
@@ -122,7 +122,7 @@ coopt::CollocationOptions optionsFor(coopt::ParamFormulation formulation) {
 // the defects and boundary rows.
 void BM_NlpConstraints(benchmark::State& state, coopt::ParamFormulation formulation) {
   const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
-  coopt::DesignCollocation nlp(problem, optionsFor(formulation));
+  coopt::PhaseCollocation nlp(problem, optionsFor(formulation));
   const std::array<Eigen::VectorXd, 2> z = twoPoints(problem, nlp);
   std::vector<double> g(nlp.numConstraints());
   bool ok = true;
@@ -143,7 +143,7 @@ BENCHMARK_CAPTURE(BM_NlpConstraints, augmented, coopt::ParamFormulation::kAugmen
 // constant the NLP keeps after the first call.
 void BM_NlpObjectiveGradient(benchmark::State& state) {
   const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
-  coopt::DesignCollocation nlp(problem, optionsFor(coopt::ParamFormulation::kShared));
+  coopt::PhaseCollocation nlp(problem, optionsFor(coopt::ParamFormulation::kShared));
   const std::array<Eigen::VectorXd, 2> z = twoPoints(problem, nlp);
   std::vector<double> grad(nlp.numVariables());
   bool ok = true;
@@ -162,7 +162,7 @@ BENCHMARK(BM_NlpObjectiveGradient);
 // with Jets at the same z.
 void BM_NlpConstraintsAndJacobian(benchmark::State& state, coopt::ParamFormulation formulation) {
   const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
-  coopt::DesignCollocation nlp(problem, optionsFor(formulation));
+  coopt::PhaseCollocation nlp(problem, optionsFor(formulation));
   nlp.setThreads(static_cast<int>(state.range(0)));
   const std::array<Eigen::VectorXd, 2> z = twoPoints(problem, nlp);
   std::vector<double> g(nlp.numConstraints());
@@ -194,7 +194,7 @@ BENCHMARK_CAPTURE(BM_NlpConstraintsAndJacobian, augmented, coopt::ParamFormulati
 // Hessians, and the chain rule of each interval; on 1 and 2 threads (wall time).
 void BM_NlpHessian(benchmark::State& state, coopt::ParamFormulation formulation) {
   const coopt::TrajectoryProblem problem = coopt::bat_perch::makeProblem();
-  coopt::DesignCollocation nlp(problem, optionsFor(formulation));
+  coopt::PhaseCollocation nlp(problem, optionsFor(formulation));
   nlp.setThreads(static_cast<int>(state.range(0)));
   const std::array<Eigen::VectorXd, 2> z = twoPoints(problem, nlp);
   const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(nlp.numConstraints(), -1.0, 1.0);

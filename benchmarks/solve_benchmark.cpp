@@ -17,7 +17,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/ipopt_solver.h"
 #include "builtin_problems.h"
 
@@ -47,7 +47,7 @@ Row measure(const coopt::TrajectoryProblem& problem, const std::string& formulat
   std::vector<double> setup, solve, evaluations;
   for (int r = 0; r < runs; ++r) {
     const auto start = std::chrono::steady_clock::now();
-    coopt::DesignCollocation nlp(problem, options);
+    coopt::PhaseCollocation nlp(problem, options);
     nlp.setThreads(threads);
     setup.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     const coopt::SolverResult result = coopt::IpoptSolver(ipopt).solve(nlp);

@@ -23,7 +23,7 @@
 #include <CLI/CLI.hpp>
 
 #include "builtin_problems.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/ipopt_solver.h"
 #include "coopt/study/pareto.h"
 #include "coopt/study/solve.h"
@@ -52,7 +52,7 @@ struct SolveSplit {
 };
 
 SolveSplit solveSplit(const coopt::TrajectoryProblem& problem, int threads) {
-  coopt::DesignCollocation nlp(problem);
+  coopt::PhaseCollocation nlp(problem);
   nlp.setThreads(threads);
   coopt::benchmarks::TimedNlp timed(nlp);
   const coopt::SolverResult r = coopt::IpoptSolver(coopt::IpoptOptions()).solve(timed);

@@ -7,14 +7,14 @@
 #include <benchmark/benchmark.h>
 
 #include "bat_perch_robust/bat_perch_robust.h"
-#include "coopt/shared_design_collocation.h"
+#include "coopt/design_collocation.h"
 
 namespace {
 
 constexpr double kThesisPitch = -3.14159265358979323846 / 3.0;
 
-coopt::MultiTaskProblem copies(int k) {
-  coopt::MultiTaskProblem m;
+coopt::CoDesignProblem copies(int k) {
+  coopt::CoDesignProblem m;
   m.name = "copies";
   for (int i = 0; i < k; ++i)
     m.tasks.push_back({"copy" + std::to_string(i), coopt::bat_perch_robust::makeTask("copy", kThesisPitch, 0.0), 1.0});
@@ -22,18 +22,18 @@ coopt::MultiTaskProblem copies(int k) {
 }
 
 void BM_SharedDesignSetUp(benchmark::State& state) {
-  const coopt::MultiTaskProblem problem = copies(static_cast<int>(state.range(0)));
+  const coopt::CoDesignProblem problem = copies(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    coopt::SharedDesignCollocation nlp(problem);
+    coopt::DesignCollocation nlp(problem);
     benchmark::DoNotOptimize(nlp.numVariables());
   }
-  state.counters["variables"] = coopt::SharedDesignCollocation(problem).numVariables();
+  state.counters["variables"] = coopt::DesignCollocation(problem).numVariables();
 }
 BENCHMARK(BM_SharedDesignSetUp)->ArgName("tasks")->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 
 // One Hessian of the Lagrangian at the guess (its Jacobian evaluated first, as Ipopt does).
 void BM_SharedDesignHessian(benchmark::State& state) {
-  coopt::SharedDesignCollocation nlp(copies(static_cast<int>(state.range(0))));
+  coopt::DesignCollocation nlp(copies(static_cast<int>(state.range(0))));
   nlp.setThreads(1);
   const Eigen::VectorXd z = nlp.initialPoint();
   const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(nlp.numConstraints(), 0.5);

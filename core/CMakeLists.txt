@@ -6,17 +6,15 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/coopt/version.h 
 coopt_add_library(coopt_core core SOURCES
   src/augmented_plant.cpp
   src/augmented_problem.cpp
+  src/bound_check.cpp
+  src/co_design_problem.cpp
   src/collocated_trajectory.cpp
   src/collocation_options.cpp
-  src/bound_check.cpp
   src/constraint_violations.cpp
   src/derivative_check.cpp
   src/design_collocation.cpp
-  src/design_sensitivity.cpp
-  src/design_collocation_scaling.cpp
-  src/design_collocation_places.cpp
-  src/design_collocation_patterns.cpp
   src/design_collocation_terms.cpp
+  src/design_sensitivity.cpp
   src/generic_stand_ins.cpp
   src/hermite_simpson.cpp
   src/hessian_jet_kernels_narrow.cpp
@@ -24,15 +22,18 @@ coopt_add_library(coopt_core core SOURCES
   src/integral_state_plant.cpp
   src/interval_defect.cpp
   src/lobatto_defect.cpp
-  src/multi_task_problem.cpp
   src/multiplier_places.cpp
   src/open_loop_verification.cpp
+  src/phase_collocation.cpp
+  src/phase_collocation_patterns.cpp
+  src/phase_collocation_places.cpp
+  src/phase_collocation_scaling.cpp
+  src/phase_collocation_terms.cpp
   src/plugin_loader.cpp
   src/problem_registry.cpp
   src/problem_terms.cpp
   src/random_guess.cpp
   src/residual_error.cpp
-  src/shared_design_collocation.cpp
   src/term_rows.cpp
   src/trajectory.cpp
   src/trajectory_problem.cpp

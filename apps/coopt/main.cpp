@@ -69,8 +69,8 @@ coopt::TrajectoryProblem validProblem(const coopt::ProblemEntry& entry) {
   return problem;
 }
 
-coopt::MultiTaskProblem validTasks(const coopt::MultiTaskEntry& entry) {
-  coopt::MultiTaskProblem problem = entry.make();
+coopt::CoDesignProblem validTasks(const coopt::MultiTaskEntry& entry) {
+  coopt::CoDesignProblem problem = entry.make();
   coopt::validate(problem);
   return problem;
 }

@@ -12,7 +12,7 @@
 
 namespace coopt {
 
-int runPhases(const MultiTaskProblem& problem, const study::SolveOptions& options, const std::string& directory,
+int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const std::string& directory,
               bool plot, std::ostream& out) {
   const study::MultiTaskReport r = study::solveTasks(problem, options);
   const TrajectoryProblem& first = problem.tasks.front().problem;

@@ -7,14 +7,14 @@
 #include <ostream>
 #include <string>
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/study/solve.h"
 
 namespace coopt {
 
 /// Exit code (exit_code.h): solved and verified, a solve failed, not verified, interrupted.
 /// With plot, each phase's figures too (as coopt plot DIR/PHASE).
-int runPhases(const MultiTaskProblem& problem, const study::SolveOptions& options, const std::string& directory,
+int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const std::string& directory,
               bool plot, std::ostream& out);
 
 }  // namespace coopt

@@ -22,7 +22,7 @@ int runTaskFront(const MultiTaskEntry& entry, const SolveArgs& a, const ParetoSp
               << "the others) and --points; --to, --emit-jobs and --resume are not supported for it yet\n";
     return kBadInput;
   }
-  MultiTaskProblem problem;
+  CoDesignProblem problem;
   study::SolveOptions options;
   try {
     prepareTasks(entry, a, problem, options);

@@ -25,7 +25,7 @@ std::string unsupported(const SolveArgs& a) {
 
 }  // namespace
 
-void prepareTasks(const MultiTaskEntry& entry, const SolveArgs& a, MultiTaskProblem& problem,
+void prepareTasks(const MultiTaskEntry& entry, const SolveArgs& a, CoDesignProblem& problem,
                   study::SolveOptions& options) {
   if (const std::string what = unsupported(a); !what.empty())
     throw std::invalid_argument(entry.name + " is a problem of several tasks: not supported for it yet: " + what +

@@ -5,7 +5,7 @@
 // refused by name.
 #pragma once
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/problem_registry.h"
 #include "coopt/study/solve.h"
 #include "solve_args.h"
@@ -15,7 +15,7 @@ namespace coopt {
 /// entry's problem with args' settings, and the options of its shared solves. Throws
 /// std::invalid_argument naming an option such a problem does not take, a bad setting or a
 /// bad raw option (exit 2).
-void prepareTasks(const MultiTaskEntry& entry, const SolveArgs& args, MultiTaskProblem& problem,
+void prepareTasks(const MultiTaskEntry& entry, const SolveArgs& args, CoDesignProblem& problem,
                   study::SolveOptions& options);
 
 }  // namespace coopt

@@ -42,7 +42,7 @@ std::string design(const TrajectoryProblem& p, const Eigen::VectorXd& params) {
 }  // namespace
 
 int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out) {
-  MultiTaskProblem problem;
+  CoDesignProblem problem;
   study::SolveOptions options;
   try {
     prepareTasks(entry, a, problem, options);

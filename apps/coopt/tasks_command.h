@@ -1,5 +1,5 @@
 // tasks_command.h: `coopt solve NAME` for a problem of several tasks sharing a design
-// (coopt/multi_task_problem.h): the shared design by the weighted sum and by the worst case,
+// (coopt/co_design_problem.h): the shared design by the weighted sum and by the worst case,
 // each task's objective at each and at its own best design (the task solved alone), and the
 // price of sharing; each task's solution in DIR/COMBINATION/TASK/.
 #pragma once

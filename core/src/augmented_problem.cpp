@@ -40,7 +40,7 @@ TrajectoryProblem augmentProblem(const TrajectoryProblem& problem) {
   if (problem.running_cost)
     out.running_cost = std::make_shared<detail::PaddedRunningCost>(problem.running_cost, np);
   if (problem.final_cost) out.final_cost = std::make_shared<detail::PaddedFinalCost>(problem.final_cost, np);
-  // The guess stays in the problem's own terms; DesignCollocation::pack adds the copies.
+  // The guess stays in the problem's own terms; PhaseCollocation::pack adds the copies.
   return out;
 }
 

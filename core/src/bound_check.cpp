@@ -45,7 +45,7 @@ BoundViolation worse(BoundViolation a, BoundViolation b) { return b.relative > a
 
 }  // namespace
 
-BoundViolation worstVariableBound(DesignCollocation& nlp, const double* z) {
+BoundViolation worstVariableBound(PhaseCollocation& nlp, const double* z) {
   const int n = nlp.numVariables();
   Eigen::VectorXd lo(n), hi(n);
   nlp.variableBounds(lo, hi);

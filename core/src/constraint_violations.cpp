@@ -14,7 +14,7 @@ double outside(double v, double lo, double hi) {
 
 }  // namespace
 
-std::vector<Violation> largestViolations(DesignCollocation& nlp, const double* z, int count, double threshold) {
+std::vector<Violation> largestViolations(PhaseCollocation& nlp, const double* z, int count, double threshold) {
   const int n = nlp.numVariables(), m = nlp.numConstraints();
   Eigen::VectorXd lo(n), hi(n), glo(m), ghi(m), g(m);
   nlp.variableBounds(lo, hi);

@@ -1,6 +1,6 @@
 #include "coopt/derivative_check.h"
 
-#include "coopt/shared_design_collocation.h"
+#include "coopt/design_collocation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -144,12 +144,12 @@ DerivativeCheck checkProgram(Program& nlp, const Eigen::VectorXd& z, double sigm
 
 }  // namespace
 
-DerivativeCheck checkDerivatives(DesignCollocation& nlp, const Eigen::VectorXd& z, double sigma,
+DerivativeCheck checkDerivatives(PhaseCollocation& nlp, const Eigen::VectorXd& z, double sigma,
                                  const Eigen::VectorXd& lambda, const DerivativeCheckOptions& options) {
   return checkProgram(nlp, z, sigma, lambda, options);
 }
 
-DerivativeCheck checkDerivatives(SharedDesignCollocation& nlp, const Eigen::VectorXd& z, double sigma,
+DerivativeCheck checkDerivatives(DesignCollocation& nlp, const Eigen::VectorXd& z, double sigma,
                                  const Eigen::VectorXd& lambda, const DerivativeCheckOptions& options) {
   return checkProgram(nlp, z, sigma, lambda, options);
 }

@@ -1,98 +1,128 @@
-// DesignCollocation and the problem language (coopt/problem_terms.h): where each term's
-// arguments live among the decision variables. The rows themselves, their derivatives and
-// patterns are TermRows' (term_rows.h); this file only knows the layout of z.
+// DesignCollocation's program terms: the links between phases and the ProgramConstraints,
+// each a TermFunction of some of the program's columns, bound through TermRows (term_rows.h)
+// as a phase binds its own terms. This file only knows which columns hold which variable.
 #include <algorithm>
-#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
 
 #include "coopt/design_collocation.h"
 #include "term_rows.h"
 
 namespace coopt {
+namespace {
 
-DesignCollocation::~DesignCollocation() = default;
+detail::LinearArgument one(int column) { return {{column, 1.0}}; }
 
-int DesignCollocation::paramColumn(int n, int j) const {
-  // Augmented: node n's own copy of alpha, right after the problem's states.
-  return options_.formulation == ParamFormulation::kAugmented ? nodeOffset(n) + base_nx_ + j : paramOffset() + j;
+// A knot from the front (k >= 0) or the back (k < 0: -1 is the last).
+int knotIndex(int knot, int knots) { return knot >= 0 ? knot : knots + knot; }
+
+int indexOf(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
-std::vector<std::pair<int, double>> DesignCollocation::nodeTime(int n) const {
-  // t_n = (sum of the steps before its interval) + tau_j h_i: linear in the steps.
-  const int i = std::min(n / (s_ - 1), numIntervals() - 1);
-  const double tau = defect_->nodes()(n - firstNode(i));
-  std::vector<std::pair<int, double>> t;
-  if (num_steps_ == 1) {  // sum_{k<i} c_k + tau c_i; i + tau on a uniform mesh
-    double before = 0.0;
-    for (int k = 0; k < i; ++k) before += step_scale_[k];
-    if (before + tau * step_scale_[i] != 0.0) t.emplace_back(stepColumn(0), before + tau * step_scale_[i]);
+}  // namespace
+
+int DesignCollocation::taskIndex(const std::string& phase, const std::string& constraint) const {
+  if (phase.empty()) return 0;
+  const int k = indexOf(names_, phase);
+  if (k < 0) throw std::invalid_argument("constraint '" + constraint + "': no phase or task is named '" + phase + "'");
+  return k;
+}
+
+std::vector<std::pair<int, double>> DesignCollocation::columnsOf(const CoDesignProblem& problem,
+                                                                 const ProgramVariable& v,
+                                                                 const std::string& constraint) const {
+  const std::string where = "constraint '" + constraint + "': ";
+  if (v.kind == ProgramVariable::Kind::kDesign) {
+    const int j = indexOf(problem.tasks.front().problem.plant->paramNames(), v.name);
+    if (j < 0) throw std::invalid_argument(where + "the design has no parameter '" + v.name + "'");
+    return one(tasks_.front().nlp->parameterColumns(j).front());  // augmented: the first node's copy
+  }
+  const int k = taskIndex(v.phase, constraint);
+  const PhaseCollocation& phase = *tasks_[k].nlp;
+  const std::vector<int>& columns = tasks_[k].columns;
+  if (v.kind == ProgramVariable::Kind::kDuration) {
+    std::vector<std::pair<int, double>> t = phase.durationTerms();
+    for (auto& [column, coefficient] : t) column = columns[column];
     return t;
   }
-  for (int k = 0; k < i; ++k) t.emplace_back(stepColumn(k), 1.0);
-  if (tau != 0.0) t.emplace_back(stepColumn(i), tau);
-  return t;
+  const int knot = knotIndex(v.knot, phase.numKnots());
+  if (knot < 0 || knot >= phase.numKnots())
+    throw std::invalid_argument(where + "knot " + std::to_string(v.knot) + " of '" + names_[k] + "', which has " +
+                                std::to_string(phase.numKnots()) + " knots");
+  const Plant& plant = *problem.tasks[k].problem.plant;
+  const bool state = v.kind == ProgramVariable::Kind::kState;
+  const int i = indexOf(state ? plant.stateNames() : plant.inputNames(), v.name);
+  if (i < 0)
+    throw std::invalid_argument(where + "'" + names_[k] + "' has no " + (state ? "state" : "input") + " '" + v.name + "'");
+  return one(columns[state ? phase.knotStateColumn(knot, i) : phase.knotInputColumn(knot, i)]);
 }
 
-std::vector<std::pair<int, double>> DesignCollocation::finalTime() const {
-  if (num_steps_ == 1) return {{stepColumn(0), std::accumulate(step_scale_.begin(), step_scale_.end(), 0.0)}};
-  std::vector<std::pair<int, double>> t;
-  for (int k = 0; k < num_steps_; ++k) t.emplace_back(stepColumn(k), 1.0);
-  return t;
-}
-
-void DesignCollocation::addTerms() {
+void DesignCollocation::addProgramTerms(const CoDesignProblem& problem) {
   terms_ = std::make_unique<detail::TermRows>();
-  term_row0_ = num_cons_;
-  const TrajectoryProblem& p = original_;
+  terms_row0_ = num_cons_;
   int row = num_cons_;
-  const auto one = [](int col) { return detail::LinearArgument{{col, 1.0}}; };
-  const auto rowsOf = [&](const char* kind, const NamedConstraint& c, int node) {
-    for (int r = 0; r < c.function->numOutputs(); ++r) term_rows_.push_back(TermRow{kind, &c, r, node});
+  std::vector<double> lower, upper;
+  const auto bind = [&](const std::string& name, const std::string& label,
+                        const std::shared_ptr<const TermFunction>& f, std::vector<detail::LinearArgument> args,
+                        const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+    term_functions_.push_back(f);
+    terms_->add(*f, std::move(args), row);
+    bindings_.push_back({name, row, f->numOutputs()});
+    binding_label_.push_back(label);
+    lower.insert(lower.end(), lo.data(), lo.data() + lo.size());
+    upper.insert(upper.end(), hi.data(), hi.data() + hi.size());
+    row += f->numOutputs();
   };
-  // Path constraints at every node: [x | u | p | t] of that node.
-  for (int n = 0; n < nodes_; ++n)
-    for (const PathConstraint& c : p.path_constraints) {
-      const TermFunction& g = *c.function;
-      std::vector<detail::LinearArgument> args;
-      for (int i = 0; i < g.numStates(); ++i) args.push_back(one(nodeOffset(n) + i));
-      for (int i = 0; i < g.numInputs(); ++i) args.push_back(one(nodeOffset(n) + nx_ + i));
-      for (int j = 0; j < g.numParams(); ++j) args.push_back(one(paramColumn(n, j)));
-      args.push_back(nodeTime(n));
-      terms_->add(g, std::move(args), row);
-      rowsOf("path", c, n);
-      row += g.numOutputs();
-    }
-  // [x_0 | x_N | p | t_f]; p from the first knot's copy when augmented (all are equal).
-  const auto boundaryArgs = [&](const TermFunction& f) {
+  // A link reads [x_k(T_k) | x_{k+1}(0) | p | t_f], t_f never (validate): no columns.
+  for (size_t l = 0; l < problem.links.size(); ++l) {
+    const PhaseLink& link = problem.links[l];
+    const TermFunction& f = *link.function;
+    const PhaseCollocation& before = *tasks_[l].nlp;
+    const PhaseCollocation& after = *tasks_[l + 1].nlp;
+    const int ns = f.numStates();
     std::vector<detail::LinearArgument> args;
-    for (int i = 0; i < f.numStates(); ++i) args.push_back(one(knotOffset(0) + i));
-    for (int i = 0; i < f.numStates(); ++i) args.push_back(one(knotOffset(knots_ - 1) + i));
-    for (int j = 0; j < f.numParams(); ++j) args.push_back(one(paramColumn(0, j)));
-    args.push_back(finalTime());
-    return args;
-  };
-  for (const BoundaryConstraint& c : p.boundary_constraints) {
-    terms_->add(*c.function, boundaryArgs(*c.function), row);
-    rowsOf(c.integral_state >= 0 ? "integral" : "boundary", c, -1);
-    row += c.function->numOutputs();
+    for (int i = 0; i < ns; ++i) args.push_back(one(tasks_[l].columns[before.knotStateColumn(before.numKnots() - 1, i)]));
+    for (int i = 0; i < ns; ++i) args.push_back(one(tasks_[l + 1].columns[after.knotStateColumn(0, i)]));
+    for (int j = 0; j < f.numParams(); ++j) args.push_back(one(param_columns_[j]));
+    args.push_back({});
+    // Row r is scaled like the later phase's state r (a reset map's x+_r - Delta_r), else by 1.
+    for (int r = 0; r < f.numOutputs(); ++r) terms_scale_column_.push_back(r < ns ? args[ns + r].front().first : -1);
+    bind(link.name, "link " + link.name + " (" + names_[l] + " to " + names_[l + 1] + ")", link.function,
+         std::move(args), link.lower, link.upper);
+    ++num_links_;
   }
-  for (const DesignConstraint& c : p.design_constraints) {
+  for (const ProgramConstraint& c : problem.constraints) {
     std::vector<detail::LinearArgument> args;
-    for (int j = 0; j < c.function->numParams(); ++j) args.push_back(one(paramColumn(0, j)));
-    terms_->add(*c.function, std::move(args), row);
-    rowsOf("design", c, -1);
-    row += c.function->numOutputs();
+    for (const ProgramVariable& v : c.variables) args.push_back(columnsOf(problem, v, c.name));
+    for (int r = 0; r < c.function->numOutputs(); ++r) terms_scale_column_.push_back(-1);
+    bind(c.name, "constraint " + c.name, c.function, std::move(args), c.lower, c.upper);
   }
-  for (const MayerTerm& m : p.mayer_terms) terms_->add(*m.function, boundaryArgs(*m.function), -1, m.weight);
   num_cons_ = row;
+  terms_lower_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<Eigen::Index>(lower.size()));
+  terms_upper_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<Eigen::Index>(upper.size()));
+  terms_jacobian_start_ = static_cast<int>(jac_rows_.size());
+  if (terms_->empty()) return;
+  terms_->jacobianPattern(jac_rows_, jac_cols_);
+  // The terms' Hessian entries merge with the phases' where they meet.
+  std::unordered_map<long long, int> entry;
+  const auto key = [&](int r, int c) { return static_cast<long long>(r) * num_vars_ + c; };
+  for (size_t e = 0; e < hess_rows_.size(); ++e) entry[key(hess_rows_[e], hess_cols_[e])] = static_cast<int>(e);
+  terms_->hessianPattern([&](int r, int c) {
+    const auto [it, added] = entry.emplace(key(r, c), static_cast<int>(hess_rows_.size()));
+    if (added) {
+      hess_rows_.push_back(r);
+      hess_cols_.push_back(c);
+    }
+    return it->second;
+  });
 }
 
-DesignCollocation::TermRow DesignCollocation::termRow(int row) const { return term_rows_.at(row - term_row0_); }
-
-Eigen::VectorXd DesignCollocation::mayerValues(const double* z) const {
-  const int m = static_cast<int>(original_.mayer_terms.size()), first = terms_->numInstances() - m;
-  Eigen::VectorXd values(m);
-  for (int k = 0; k < m; ++k) terms_->evaluate(first + k, z, &values(k));
-  return values;
+const ConstraintBinding& DesignCollocation::binding(const std::string& name) const {
+  for (const ConstraintBinding& b : bindings_)
+    if (b.name == name) return b;
+  throw std::out_of_range("the program has no link or constraint named '" + name + "'");
 }
 
 }  // namespace coopt

@@ -40,13 +40,13 @@ TrajectoryProblem withConstantsAsParameters(const TrajectoryProblem& problem,
 // multipliers. The promoted NLP's rows are the original's, except that an augmented one
 // has a defect row per constant copy: c' = 0 there, and moving every copy together keeps
 // those rows at 0, so their multipliers do not enter and are left at 0.
-std::vector<ParameterSensitivity> constantSensitivities(const TrajectoryProblem& problem, DesignCollocation& nlp,
+std::vector<ParameterSensitivity> constantSensitivities(const TrajectoryProblem& problem, PhaseCollocation& nlp,
                                                         const double* z, const Eigen::VectorXd& lambda) {
   std::shared_ptr<const Plant> promoted_plant = problem.plant->withConstantsAsParameters();
   if (!promoted_plant) return {};
   const TrajectoryProblem q = withConstantsAsParameters(problem, promoted_plant);
-  const DesignCollocation::WithoutHessian jacobian_only;  // one Jacobian is all it evaluates
-  DesignCollocation promoted(q, nlp.options(), jacobian_only);
+  const PhaseCollocation::WithoutHessian jacobian_only;  // one Jacobian is all it evaluates
+  PhaseCollocation promoted(q, nlp.options(), jacobian_only);
   const Eigen::VectorXd c = problem.plant->constantValues();
   Trajectory t = nlp.trajectory(z);
   t.p.conservativeResize(t.p.size() + c.size());
@@ -85,7 +85,7 @@ Eigen::VectorXd lagrangianGradient(Nlp& nlp, const double* z, const Eigen::Vecto
   return grad;
 }
 
-std::vector<ParameterSensitivity> designSensitivities(const TrajectoryProblem& problem, DesignCollocation& nlp,
+std::vector<ParameterSensitivity> designSensitivities(const TrajectoryProblem& problem, PhaseCollocation& nlp,
                                                       const double* z, const Multipliers& m) {
   const Eigen::VectorXd grad = lagrangianGradient(nlp, z, m.constraints);
   const Trajectory t = nlp.trajectory(z);
@@ -129,7 +129,7 @@ bool nearBound(double value, double bound) {
 
 }  // namespace
 
-std::vector<ConstraintSensitivity> constraintSensitivities(DesignCollocation& nlp, const double* z,
+std::vector<ConstraintSensitivity> constraintSensitivities(PhaseCollocation& nlp, const double* z,
                                                            const Eigen::VectorXd& lambda) {
   Eigen::VectorXd g(nlp.numConstraints());
   if (!nlp.constraints(z, g.data())) throw std::runtime_error("the constraints cannot be evaluated at the optimum");
@@ -156,7 +156,7 @@ std::vector<ConstraintSensitivity> constraintSensitivities(DesignCollocation& nl
     rows[at - keys.begin()].push_back(r);
   };
   for (int r = nlp.firstTermRow(); r < nlp.numConstraints(); ++r) {
-    const DesignCollocation::TermRow t = nlp.termRow(r);
+    const PhaseCollocation::TermRow t = nlp.termRow(r);
     addRow(r, t.kind, t.constraint, t.output);
   }
   // A path constraint's rows at the Hermite-Simpson midpoints (PathConstraint::at_midpoints)

@@ -3,12 +3,12 @@
 // physics: each derivative entry the pattern allows is a pseudo-random number of magnitude
 // 1 to 2 and random sign, every other entry exactly 0.
 //
-// Why: DesignCollocation's interval blocks are the transcription's chain rule through the
+// Why: PhaseCollocation's interval blocks are the transcription's chain rule through the
 // node Jacobians and Hessians (hermite_simpson.cpp, lobatto_defect.cpp), branch-free double
 // arithmetic. Run on these stand-ins, each block entry is a polynomial in the generic
 // numbers and the point; it is exactly 0 for every choice when the patterns force it, and
 // otherwise non-zero unless the numbers happen to be a root of it, which floating-point
-// numbers drawn at random almost never are (DesignCollocation takes the union over two
+// numbers drawn at random almost never are (PhaseCollocation takes the union over two
 // independent draws). So the blocks' non-zeros are the structural ones of the real plant:
 // never fewer (the patterns are proven, dependency_tracer.h), more only where a real plant's
 // values are tied (a Hessian that is the Jacobian's derivative) in ways no pattern says.

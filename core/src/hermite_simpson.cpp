@@ -215,7 +215,7 @@ bool HermiteSimpsonDefect::evaluate(const double* w, const double* p, double h, 
                                     Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* jacobian) {
   midpoint(w, h, f, jacobian != nullptr);
   if (bound_midpoints_) g.segment(nx_, nx_) = c_;
-  if (jacobian) jacobian->resize(rows(), jacobianCols());  // a no-op when sized already, as DesignCollocation's is
+  if (jacobian) jacobian->resize(rows(), jacobianCols());  // a no-op when sized already, as PhaseCollocation's is
   evaluateMidpointConstraints(p, g, jacobian);
   if (!jacobian) {
     plant_.dynamics(c_.data(), um_.data(), p, mid_.f.data());
@@ -245,7 +245,7 @@ void HermiteSimpsonDefect::midpointArguments(int k, const double* p, bool with_j
   args_.head(kx) = c_.head(kx);
   args_.segment(kx, ku) = um_;
   for (int j = 0; j < kp; ++j) args_(kx + ku + j) = m.alpha_offset >= 0 ? c_(m.alpha_offset + j) : p[j];
-  args_(na - 1) = 0.0;  // t: not read (DesignCollocation checks)
+  args_(na - 1) = 0.0;  // t: not read (PhaseCollocation checks)
   if (!with_jacobian) return;
   // c is (3.7); u_mid = (u0 + u1)/2; p is a column of its own, or alpha's rows of c.
   auto jy = jy_.topRows(na);

@@ -3,7 +3,7 @@
 // in the decision variables, arg_a = sum_k c_k z[col_k] (a state at a node is one z entry; a
 // node's time or t_f is a sum of steps), so its Jacobian is J M and its Hessian M^T H M,
 // entries kept only where the traced pattern allows. It knows no physics and no
-// collocation: DesignCollocation builds the maps (design_collocation_terms.cpp).
+// collocation: PhaseCollocation builds the maps (phase_collocation_terms.cpp).
 #pragma once
 
 #include <functional>

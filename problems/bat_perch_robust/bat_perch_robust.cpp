@@ -32,8 +32,8 @@ TrajectoryProblem makeTask(const std::string& name, double pitch, double rate) {
   return p;
 }
 
-MultiTaskProblem makeProblem(TaskCombination combination) {
-  MultiTaskProblem m;
+CoDesignProblem makeProblem(TaskCombination combination) {
+  CoDesignProblem m;
   m.name = "bat_perch_robust";
   m.description = "one set of link masses for the bat perch from three starts (thesis, steep, backspin)";
   m.tasks = {{"thesis", makeTask("thesis", -kPi / 3.0, 0.0), 1.0},

@@ -1,6 +1,6 @@
 // bat_perch_robust/bat_perch_robust.h: one set of link masses for the thesis' perch
 // (bat_perch/bat_perch.h) from three starts, as three tasks sharing the design
-// (coopt/multi_task_problem.h):
+// (coopt/co_design_problem.h):
 //   thesis    q_y(0) = -pi/3, qd_y(0) = 0: the thesis' own start, best masses (10, 10, 30) g
 //   steep     q_y(0) = -1.3 rad, qd_y(0) = 0: already pitched further, the same best masses
 //   backspin  q_y(0) = -pi/3, qd_y(0) = +3 rad/s: pitching the wrong way at the start; its
@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/problem_registry.h"
 
 namespace coopt {
@@ -21,7 +21,7 @@ namespace bat_perch_robust {
 TrajectoryProblem makeTask(const std::string& name, double pitch, double rate);
 
 /// The three tasks above, weight 1 each, combined as given.
-MultiTaskProblem makeProblem(TaskCombination combination = TaskCombination::kWeightedSum);
+CoDesignProblem makeProblem(TaskCombination combination = TaskCombination::kWeightedSum);
 
 }  // namespace bat_perch_robust
 

@@ -46,7 +46,7 @@ double cruiseEffort(double s) {
   return 12.0 * kDistance * kDistance * m * m / (kCruiseTime * kCruiseTime * kCruiseTime);
 }
 
-MultiTaskProblem makeProblem(TaskCombination combination) {
+CoDesignProblem makeProblem(TaskCombination combination) {
   TrajectoryProblem sprint = task("sprint", "rest to rest over d in least time");
   sprint.running_cost = std::make_shared<AutoDiffRunningCost<ElapsedTime<2, 1>>>();
   sprint.objective_name = "t_f";
@@ -70,7 +70,7 @@ MultiTaskProblem makeProblem(TaskCombination combination) {
                        Eigen::VectorXd::Constant(1, 0.5 * (kMotorLo + kMotorHi)));
   };
 
-  MultiTaskProblem m;
+  CoDesignProblem m;
   m.name = "cart_sprint_cruise";
   m.description = "one motor for a cart that must sprint and cruise: a bigger motor sprints faster and cruises dearer";
   m.tasks = {{"sprint", sprint, 1.0}, {"cruise", cruise, 1.0}};

@@ -9,7 +9,7 @@
 // constraint E <= eps gives s = T^(3/2) sqrt(eps) / (sqrt(12) d) - m_0 and t(s).
 #pragma once
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/problem_registry.h"
 
 namespace coopt {
@@ -22,7 +22,7 @@ double sprintTime(double motor_mass);
 double cruiseEffort(double motor_mass);
 
 /// Both tasks, weight 1 each, combined as given.
-MultiTaskProblem makeProblem(TaskCombination combination = TaskCombination::kWeightedSum);
+CoDesignProblem makeProblem(TaskCombination combination = TaskCombination::kWeightedSum);
 
 }  // namespace cart_sprint_cruise
 

@@ -43,7 +43,7 @@ double apexHeight(double m) {
 
 double bestMotorMass() { return kBodyMass + kFootMass + 2.0 * kGravity * kBodyMass / kForcePerMass; }
 
-MultiTaskProblem makeProblem() {
+CoDesignProblem makeProblem() {
   TrajectoryProblem push = phase("push", std::make_shared<AutoDiffPlant<PushDynamics>>());
   push.description = "the motor pushes the body from crouched, at rest, until the leg locks";
   push.input_bounds = Box{Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, kForcePerMass * kMotorHi)};
@@ -86,7 +86,7 @@ MultiTaskProblem makeProblem() {
                        Eigen::Vector2d(kCrouchHeight + kStroke + 0.3, 0.0), 0, Eigen::VectorXd::Constant(1, 0.3));
   };
 
-  MultiTaskProblem m;
+  CoDesignProblem m;
   m.name = "hopper_jump";
   m.description = "the highest jump of a leg whose motor mass is the design: push, lift-off impact, flight";
   m.tasks = {{"push", push, 1.0}, {"flight", flight, 1.0}};

@@ -8,7 +8,7 @@
 // is quadratic in t, which Hermite-Simpson represents exactly, so any mesh gives the closed form.
 #pragma once
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/problem_registry.h"
 
 namespace coopt {
@@ -19,7 +19,7 @@ double bestMotorMass();
 double apexHeight(double motor_mass);
 
 /// The two phases, push and flight, linked by lift-off.
-MultiTaskProblem makeProblem();
+CoDesignProblem makeProblem();
 
 }  // namespace hopper_jump
 

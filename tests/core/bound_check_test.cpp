@@ -15,7 +15,7 @@ namespace {
 // typical magnitude; inside every bound, nothing is reported.
 TEST(BoundCheck, NamesTheWorstVariableOutsideItsBounds) {
   TrajectoryProblem p = testing::minimumTime(1.0);  // |u| <= 1, mass fixed at 1
-  DesignCollocation nlp(p, CollocationOptions{5});
+  PhaseCollocation nlp(p, CollocationOptions{5});
   Eigen::VectorXd z = nlp.initialPoint();
   Eigen::VectorXd lo(nlp.numVariables()), hi(nlp.numVariables());
   nlp.variableBounds(lo, hi);

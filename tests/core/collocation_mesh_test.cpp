@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "brachistochrone/brachistochrone.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "study/solve_with.h"
 
 namespace coopt {
@@ -35,7 +35,7 @@ TEST(CollocationMesh, NamesWhatIsWrongWithAMesh) {
   EXPECT_EQ(meshKnots(options, 81), 3);
   options.knots = 4;
   EXPECT_THROW(meshKnots(options, 81), std::invalid_argument);
-  EXPECT_THROW(DesignCollocation(brachistochrone::makeProblem(), options), std::invalid_argument);
+  EXPECT_THROW(PhaseCollocation(brachistochrone::makeProblem(), options), std::invalid_argument);
 }
 
 TEST(CollocationMesh, EqualStepsFollowTheMesh) {
@@ -44,7 +44,7 @@ TEST(CollocationMesh, EqualStepsFollowTheMesh) {
     CollocationOptions options;
     options.transcription = t;
     options.mesh = mesh;
-    DesignCollocation nlp(brachistochrone::makeProblem(), options);
+    PhaseCollocation nlp(brachistochrone::makeProblem(), options);
     ASSERT_EQ(nlp.numKnots(), 6);
     Eigen::VectorXd z = nlp.initialPoint();
     const Trajectory tr = nlp.trajectory(z.data());

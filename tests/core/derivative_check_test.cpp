@@ -42,7 +42,7 @@ class OneWrongEntry final : public Plant {
 DerivativeCheck checkAtTheGuess(const TrajectoryProblem& p) {
   CollocationOptions options = p.defaults;
   options.knots = 6;
-  DesignCollocation nlp(p, options);
+  PhaseCollocation nlp(p, options);
   return checkDerivatives(nlp, nlp.initialPoint(), 1.0, Eigen::VectorXd::LinSpaced(nlp.numConstraints(), -1.0, 1.0));
 }
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/ipopt_solver.h"
 #include "core/test_plants.h"
 
@@ -17,7 +17,7 @@ struct Solved {
 };
 
 Solved solve(const TrajectoryProblem& problem, const CollocationOptions& options) {
-  DesignCollocation nlp(problem, options);
+  PhaseCollocation nlp(problem, options);
   IpoptOptions ipopt;
   ipopt.tolerance = 1e-12;
   Solved s{IpoptSolver(ipopt).solve(nlp), {}};

@@ -12,7 +12,7 @@
 
 #include "bat_perch/bat_perch.h"
 #include "brachistochrone_floor/brachistochrone_floor.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 
 namespace coopt {
 namespace {
@@ -75,10 +75,10 @@ void expectClosedForm(const std::vector<MultiplierPlace>& from, const std::vecto
 // midpoints: constraint rows and both bounds' multipliers follow their closed forms.
 TEST(MultiplierPlaces, CarriesEachKindOfPlaceAsItsClosedFormSays) {
   const TrajectoryProblem p = brachistochrone_floor::makeProblem();
-  const DesignCollocation coarse(p, withKnots(p, 11));
+  const PhaseCollocation coarse(p, withKnots(p, 11));
   CollocationOptions graded = withKnots(p, 0);
   for (int k = 0; k < 15; ++k) graded.mesh.push_back(std::pow(k / 14.0, 1.5));
-  const DesignCollocation fine(p, graded);
+  const PhaseCollocation fine(p, graded);
   const MultiplierPlaces from = coarse.multiplierPlaces(), to = fine.multiplierPlaces();
   ASSERT_EQ(from.variables.size(), static_cast<std::size_t>(coarse.numVariables()));
   ASSERT_EQ(from.constraints.size(), static_cast<std::size_t>(coarse.numConstraints()));
@@ -95,7 +95,7 @@ TEST(MultiplierPlaces, CarriesEachKindOfPlaceAsItsClosedFormSays) {
   expectClosedForm(from.variables, to.variables, mapped->lower, 1.0, 2.0, "lower bounds");
   expectClosedForm(from.variables, to.variables, mapped->upper, 4.0, -1.0, "upper bounds");
   // Twice the knots on a uniform mesh: each node stands for half the time, its multiplier halves.
-  const DesignCollocation twice(p, withKnots(p, 21));
+  const PhaseCollocation twice(p, withKnots(p, 21));
   const std::optional<NlpMultipliers> halved = mapMultipliers(from, values, twice.multiplierPlaces());
   ASSERT_TRUE(halved);
   const std::vector<MultiplierPlace>& fine_vars = twice.multiplierPlaces().variables;
@@ -118,7 +118,7 @@ TEST(MultiplierPlaces, TheSameMeshGivesTheSameBits) {
   for (const TrajectoryProblem& p : {bat_perch::makeProblem(), brachistochrone_floor::makeProblem()})
     for (Transcription t : {Transcription::kTrapezoid, Transcription::kHermiteSimpson, Transcription::kLobatto3,
                             Transcription::kLobatto5}) {
-      const DesignCollocation nlp(p, withKnots(p, 9, t));
+      const PhaseCollocation nlp(p, withKnots(p, 9, t));
       const MultiplierPlaces places = nlp.multiplierPlaces();
       const NlpMultipliers values{Eigen::VectorXd::Random(nlp.numConstraints()),
                                   Eigen::VectorXd::Random(nlp.numVariables()).cwiseAbs(),
@@ -133,7 +133,7 @@ TEST(MultiplierPlaces, TheSameMeshGivesTheSameBits) {
 
 TEST(MultiplierPlaces, RefusesWhatDoesNotFit) {
   const TrajectoryProblem p = brachistochrone_floor::makeProblem();
-  const DesignCollocation nlp(p, withKnots(p, 6));
+  const PhaseCollocation nlp(p, withKnots(p, 6));
   const MultiplierPlaces places = nlp.multiplierPlaces();
   const NlpMultipliers values{Eigen::VectorXd::Ones(nlp.numConstraints()), Eigen::VectorXd::Ones(nlp.numVariables()),
                               Eigen::VectorXd::Ones(nlp.numVariables())};

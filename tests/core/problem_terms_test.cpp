@@ -9,7 +9,7 @@
 
 #include "core/nlp_checks.h"
 #include "core/test_plants.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "study/solve_with.h"
 
 namespace coopt {
@@ -149,7 +149,7 @@ TEST(ProblemTerms, DerivativesMatchFiniteDifferencesEverywhere) {
           if (bound_midpoints && options.transcription != Transcription::kHermiteSimpson) continue;
           options.bound_midpoints = bound_midpoints;
           options.mesh = meshed ? std::vector<double>{0.0, 0.2, 0.45, 1.0} : std::vector<double>{};
-          DesignCollocation nlp(p, options);
+          PhaseCollocation nlp(p, options);
           const std::string what = name + "/" + toString(f) + "/" + toString(steps) +
                                    (bound_midpoints ? "/bounded midpoints" : "") + (meshed ? "/a mesh" : "");
           const Eigen::VectorXd z = testing::randomPointWithin(nlp, ++seed);
@@ -162,7 +162,7 @@ TEST(ProblemTerms, DerivativesMatchFiniteDifferencesEverywhere) {
 
 TEST(ProblemTerms, RowsAreNamedWithTheirNode) {
   const TrajectoryProblem p = everyKindOfTerm();
-  DesignCollocation nlp(p, CollocationOptions{5});
+  PhaseCollocation nlp(p, CollocationOptions{5});
   const Eigen::VectorXd z = nlp.initialPoint();
   EXPECT_EQ(nlp.constraintLabel(nlp.firstTermRow(), z.data()).substr(0, 47),
             "path constraint curved[0] at node 0 (t = 0 s) w");
@@ -223,7 +223,7 @@ TEST(ProblemTerms, PathConstraintAtTheMidpointsKeepsTheCubicBelow) {
   EXPECT_NEAR(r.solver.objective, 8.0 / (9.0 * l), 1e-4);
   EXPECT_LT(r.bounds.collocation.relative, 1e-6) << r.bounds.collocation.what;
   EXPECT_TRUE(r.verified);
-  DesignCollocation nlp(p, CollocationOptions{40});
+  PhaseCollocation nlp(p, CollocationOptions{40});
   const Eigen::VectorXd z = nlp.initialPoint();
   const std::string label = nlp.constraintLabel(nlp.midpointConstraintRow(19, 0), z.data());
   EXPECT_EQ(label.rfind("path constraint ceiling at the midpoint of interval 19 (t = ", 0), 0u) << label;
@@ -233,10 +233,10 @@ TEST(ProblemTerms, AMidpointConstraintMayNotReadTime) {
   TrajectoryProblem p = testing::minimumTime(1.0);
   addPathConstraint(p, "curved", CurvedPath{}, -10.0, 10.0);
   p.path_constraints.back().at_midpoints = true;
-  EXPECT_THROW(DesignCollocation(p, CollocationOptions{5}), std::invalid_argument);
+  EXPECT_THROW(PhaseCollocation(p, CollocationOptions{5}), std::invalid_argument);
   CollocationOptions lgl3{5};
   lgl3.transcription = Transcription::kLobatto3;
-  EXPECT_NO_THROW(DesignCollocation(p, lgl3));  // its midpoint is a node
+  EXPECT_NO_THROW(PhaseCollocation(p, lgl3));  // its midpoint is a node
 }
 
 // Minimum time for a rest-to-rest move of d with an energy budget int u^2 dt <= E and no

@@ -6,13 +6,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/io/solution_reader.h"
 #include "mass_rail/mass_rail.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const coopt::TrajectoryProblem problem = coopt::mass_rail::makeProblem();
-  static coopt::DesignCollocation nlp(problem);
+  static coopt::PhaseCollocation nlp(problem);
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const coopt::Trajectory warm = coopt::io::parseSolutionTrajectory(text, "fuzz.json", problem);

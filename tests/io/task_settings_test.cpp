@@ -9,7 +9,7 @@
 
 #include "bat_perch_budget/bat_perch_budget.h"
 #include "bat_perch_robust/bat_perch_robust.h"
-#include "coopt/shared_design_collocation.h"
+#include "coopt/design_collocation.h"
 
 namespace coopt::io {
 namespace {
@@ -22,7 +22,7 @@ std::vector<Setting> settings(const std::vector<std::string>& texts) {
 
 // The message of the refusal, or "" if the settings were taken.
 std::string refusal(const std::vector<std::string>& texts) {
-  MultiTaskProblem p = bat_perch_robust::makeProblem();
+  CoDesignProblem p = bat_perch_robust::makeProblem();
   study::SolveOptions options;
   try {
     applyTaskSettings(settings(texts), p, options);
@@ -33,8 +33,8 @@ std::string refusal(const std::vector<std::string>& texts) {
 }
 
 TEST(TaskSettings, APrefixedKeyEditsItsTaskAlone) {
-  MultiTaskProblem p = bat_perch_robust::makeProblem();
-  const MultiTaskProblem before = p;
+  CoDesignProblem p = bat_perch_robust::makeProblem();
+  const CoDesignProblem before = p;
   study::SolveOptions options;
   applyTaskSettings(settings({"task.steep.initial.q_y=-1.2", "task.backspin.knots=101"}), p, options);
   EXPECT_EQ(p.tasks[1].problem.initial.b(0), -1.2);  // the rows are q_y and qd_y
@@ -48,7 +48,7 @@ TEST(TaskSettings, APrefixedKeyEditsItsTaskAlone) {
 }
 
 TEST(TaskSettings, AKeyWithoutPrefixEditsEveryTaskAndIpoptTheSharedSolve) {
-  MultiTaskProblem p = bat_perch_robust::makeProblem();
+  CoDesignProblem p = bat_perch_robust::makeProblem();
   study::SolveOptions options;
   applyTaskSettings(settings({"knots=41", "bounds.alpha_m=0.01:0.02", "param.alpha_t=0.005", "final.b_x=0.01",
                               "ipopt.max_iter=7", "task.thesis.knots=51"}),
@@ -66,7 +66,7 @@ TEST(TaskSettings, AKeyWithoutPrefixEditsEveryTaskAndIpoptTheSharedSolve) {
 }
 
 TEST(TaskSettings, ParsesToTypedEditsForTheirTasks) {
-  const MultiTaskProblem p = bat_perch_robust::makeProblem();
+  const CoDesignProblem p = bat_perch_robust::makeProblem();
   const std::vector<TaskEdit> edits = parseTaskEdits(settings({"task.steep.final.q_y=free", "duration=0.1:1", "ipopt.tol=1e-9"}), p);
   ASSERT_EQ(edits.size(), 3u);
   EXPECT_EQ(edits[0].tasks, std::vector<size_t>{1});
@@ -99,7 +99,7 @@ TEST(TaskSettings, RefusesWithTheKeyAndLeavesTheProblemAsItWas) {
   m = refusal({"task.steep.initial.q_y=1"});  // above q_y's upper bound
   EXPECT_NE(m.find("task steep: initial.q_y = 1 lies outside the bounds of q_y"), std::string::npos) << m;
 
-  MultiTaskProblem p = bat_perch_robust::makeProblem();
+  CoDesignProblem p = bat_perch_robust::makeProblem();
   study::SolveOptions options;
   EXPECT_THROW(applyTaskSettings(settings({"knots=41", "ipopt.max_iter=7", "task.nosuch.knots=5"}), p, options),
                std::invalid_argument);
@@ -110,7 +110,7 @@ TEST(TaskSettings, RefusesWithTheKeyAndLeavesTheProblemAsItWas) {
 // A design constraint lives on the first task only (coopt::validate): its key without the
 // prefix edits that task, with a prefix it is refused like the other design keys.
 TEST(TaskSettings, ADesignConstraintIsTheFirstTasksAndTakesNoPrefix) {
-  MultiTaskProblem p;
+  CoDesignProblem p;
   p.name = "budgets";
   p.tasks = {{"near", bat_perch_budget::makeProblem(), 1.0}, {"far", bat_perch_budget::makeProblem(), 1.0}};
   p.tasks[1].problem.design_constraints.clear();

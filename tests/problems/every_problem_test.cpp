@@ -12,7 +12,7 @@
 
 #include "coopt/augmented_problem.h"
 #include "coopt/derivative_check.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/problem_registry.h"
 #include "problems/every_problem.h"
 #include "core/nlp_checks.h"
@@ -396,7 +396,7 @@ TEST_P(EveryProblem, NlpDerivativesMatchFiniteDifferencesForEveryTranscription) 
       options.quadrature = CostQuadrature::kCollocation;
       options.bound_midpoints = bound_midpoints;
       if (meshed) options.mesh = {0.0, 0.15, 0.7, 1.0};  // steps of 0.45, 1.65 and 0.9 times the mean
-      DesignCollocation nlp(problem(), options);
+      PhaseCollocation nlp(problem(), options);
       const std::string what =
           t + (bound_midpoints ? " (bounded midpoints), " : ", ") + toString(f) + (meshed ? ", a mesh" : "");
       testing::expectJacobianMatchesFiniteDifferences(nlp, nlp.initialPoint(), what + " at the guess");
@@ -418,7 +418,7 @@ struct NlpValues {
   }
 };
 
-NlpValues valuesAt(DesignCollocation& nlp, const Eigen::VectorXd& z, const Eigen::VectorXd& lambda) {
+NlpValues valuesAt(PhaseCollocation& nlp, const Eigen::VectorXd& z, const Eigen::VectorXd& lambda) {
   NlpValues v;
   v.gradient.setConstant(nlp.numVariables(), 7.0);  // garbage in: every entry must be written
   v.g.setConstant(nlp.numConstraints(), 7.0);
@@ -430,7 +430,7 @@ NlpValues valuesAt(DesignCollocation& nlp, const Eigen::VectorXd& z, const Eigen
   return v;
 }
 
-// The Jacobian and Hessian split among threads (DesignCollocation::setThreads) sum every
+// The Jacobian and Hessian split among threads (PhaseCollocation::setThreads) sum every
 // entry in the same order as one thread: the values are the same bits for 1, 2 and 3
 // threads, on 7 intervals (chunks that end mid-mesh), in every transcription and
 // formulation, with free steps and the trapezoid cost rule too. One object evaluated at a
@@ -446,17 +446,17 @@ TEST_P(EveryProblem, ThreadsGiveTheSameBitsInEveryTranscription) {
         if (variant == 1) options.time_steps = TimeSteps::kFree;
         if (variant == 2) options.quadrature = CostQuadrature::kTrapezoid;
         const std::string what = t + ", " + toString(f) + ", variant " + std::to_string(variant);
-        DesignCollocation one(problem(), options);
+        PhaseCollocation one(problem(), options);
         const Eigen::VectorXd z1 = testing::randomPointWithin(one, 11), z2 = testing::randomPointWithin(one, 12);
         Eigen::VectorXd lambda(one.numConstraints());
         std::mt19937 rng(13);
         for (int r = 0; r < lambda.size(); ++r) lambda(r) = within(-1.0, 1.0, rng);
         const NlpValues first = valuesAt(one, z1, lambda), second = valuesAt(one, z2, lambda);
         ASSERT_TRUE(first.ok && second.ok) << what;
-        DesignCollocation fresh(problem(), options);
+        PhaseCollocation fresh(problem(), options);
         EXPECT_TRUE(valuesAt(fresh, z2, lambda) == second) << what << ": an object's second point";
         for (int threads : {2, 3}) {
-          DesignCollocation many(problem(), options);
+          PhaseCollocation many(problem(), options);
           many.setThreads(threads);
           ASSERT_EQ(many.threads(), threads);
           EXPECT_TRUE(valuesAt(many, z1, lambda) == first) << what << ", " << threads << " threads";
@@ -477,7 +477,7 @@ TEST_P(EveryProblem, DerivativeCheckPassesAtTheGuess) {
     options.formulation = f;
     options.transcription = t;
     options.bound_midpoints = bound_midpoints;
-    DesignCollocation nlp(problem(), options);
+    PhaseCollocation nlp(problem(), options);
     const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(nlp.numConstraints(), -1.0, 1.0);
     const DerivativeCheck c = checkDerivatives(nlp, nlp.initialPoint(), 1.0, lambda);
     EXPECT_TRUE(c.passed()) << toString(t) << ", " << toString(f) << ": gradient " << c.gradient_error << ", Jacobian "

@@ -25,8 +25,8 @@ def hopper():
     return coopt.solve_tasks("hopper_jump")
 
 
-def test_the_multi_task_problems_are_listed_apart():
-    tasks = coopt.multi_task_problems()
+def test_the_co_design_problems_are_listed_apart():
+    tasks = coopt.co_design_problems()
     assert {"hopper_jump", "bat_perch_robust"} <= set(tasks)
     assert not set(tasks) & set(coopt.problems())  # coopt.solve takes every name of problems()
     with pytest.raises(ValueError, match="coopt.solve_tasks"):

@@ -27,7 +27,7 @@ double motorForEffort(double eps) {
 }
 
 TEST(TaskFront, CruiseAgainstSprintFollowsTheClosedForm) {
-  const MultiTaskProblem problem = makeProblem();
+  const CoDesignProblem problem = makeProblem();
   const int knots = problem.tasks[0].problem.defaults.knots;
   const study::TaskFront front = study::taskFront(problem, "cruise", 5);
   ASSERT_EQ(front.points.size(), 5u);
@@ -53,7 +53,7 @@ TEST(TaskFront, CruiseAgainstSprintFollowsTheClosedForm) {
 // Between the ends each point starts from the one before it (the first from the first end's
 // point alone) and lands where a start from the guesses does, in fewer iterations.
 TEST(TaskFront, EachPointStartsFromTheOneBeforeAndLandsWhereTheGuessesDo) {
-  const MultiTaskProblem problem = makeProblem();
+  const CoDesignProblem problem = makeProblem();
   const study::TaskFront warm = study::taskFront(problem, "cruise", 6);
   const study::TaskFront cold = study::taskFront(problem, "cruise", 6, {}, false);
   ASSERT_EQ(warm.points.size(), cold.points.size());
@@ -79,7 +79,7 @@ TEST(TaskFront, EachPointStartsFromTheOneBeforeAndLandsWhereTheGuessesDo) {
 // A shared solve from its own optimum and multipliers stays there; a start of another size
 // is not used.
 TEST(TaskFront, ASharedSolveFromItsOwnOptimumStaysThere) {
-  MultiTaskProblem bounded = makeProblem();
+  CoDesignProblem bounded = makeProblem();
   bounded.tasks[1].objective_upper = 1.0;
   const study::MultiTaskReport first = study::solveTasks(bounded);
   ASSERT_TRUE(first.good());

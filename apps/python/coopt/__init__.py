@@ -32,19 +32,19 @@ from ._tasks import TaskFront, TasksResult, solve_tasks, task_front
 
 __all__ = ["problems", "describe", "load_plugin", "problem", "Problem", "solve", "Result", "SolveError", "load",
            "sweep", "pareto", "multistart", "StudyResult", "MultistartResult",
-           "multi_task_problems", "solve_tasks", "TasksResult", "task_front", "TaskFront"]
+           "co_design_problems", "solve_tasks", "TasksResult", "task_front", "TaskFront"]
 
 
 def problems():
     """{name: one-line summary} of every problem coopt.solve solves: the built-in ones and the
-    plugins loaded. The problems of several tasks are coopt.multi_task_problems()'."""
+    plugins loaded. The problems of several tasks are coopt.co_design_problems()'."""
     return dict(_coopt.problems())
 
 
-def multi_task_problems():
+def co_design_problems():
     """{name: one-line summary} of the problems of several tasks sharing a design, or of
     phases joined by links (`coopt list` shows both kinds): coopt.solve_tasks solves them."""
-    return dict(_coopt.multi_task_problems())
+    return dict(_coopt.co_design_problems())
 
 
 def load_plugin(path):
@@ -59,7 +59,7 @@ def problem(name):
 
 def describe(name_or_problem):
     """What `coopt describe NAME` prints: variables, bounds, conditions, defaults, keys."""
-    if isinstance(name_or_problem, str) and name_or_problem in multi_task_problems():
+    if isinstance(name_or_problem, str) and name_or_problem in co_design_problems():
         return _coopt.describe_tasks(name_or_problem)  # the tasks, the shared design and the links
     p = name_or_problem if isinstance(name_or_problem, Problem) else Problem(name_or_problem)
     return p.describe()
@@ -90,7 +90,7 @@ def solve(problem, *, check=True, **options):
     point the verification refuses, raises SolveError (its .result is that point); with
     check=False it is returned (None if the solver never iterated).
     """
-    if isinstance(problem, str) and problem in multi_task_problems():  # else "unknown problem"
+    if isinstance(problem, str) and problem in co_design_problems():  # else "unknown problem"
         raise ValueError(f"{problem} is a problem of several tasks: coopt.solve_tasks solves it")
     request = solve_request(problem, **options)
     try:

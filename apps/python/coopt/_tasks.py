@@ -120,7 +120,7 @@ def task_front(name, task, points=9, *, continuation=True, **options):
 
 
 def solve_tasks(name, *, combination="weighted", check=True, **options):
-    """Solves a problem of several tasks (coopt.multi_task_problems()) as `coopt solve NAME`:
+    """Solves a problem of several tasks (coopt.co_design_problems()) as `coopt solve NAME`:
     settings ({KEY: VALUE} as --set; ``task.NAME.KEY`` edits one task, ``KEY`` every task,
     the design's keys and ``ipopt.*`` only unprefixed), threads, and Ipopt's options as
     coopt.solve takes them (tol, max_iter, hessian, scaling, print_level, ipopt). Returns a

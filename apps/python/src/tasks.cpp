@@ -12,7 +12,7 @@
 
 namespace coopt::python {
 
-NativeTasks::NativeTasks(MultiTaskProblem problem, study::SolveOptions options, study::MultiTaskReport report)
+NativeTasks::NativeTasks(CoDesignProblem problem, study::SolveOptions options, study::MultiTaskReport report)
     : problem_(std::move(problem)),
       options_(std::move(options)),
       report_(std::make_shared<const study::MultiTaskReport>(std::move(report))) {
@@ -30,14 +30,14 @@ namespace {
 // The registry's problem with the request's settings, and the options of its shared solves,
 // as the command line builds them: collocation unset (each task's own defaults, the
 // settings' edits among them), the settings, then the raw Ipopt options after them.
-std::pair<MultiTaskProblem, study::SolveOptions> prepared(const io::SolveRequest& request, const StopToken& stop) {
+std::pair<CoDesignProblem, study::SolveOptions> prepared(const io::SolveRequest& request, const StopToken& stop) {
   const MultiTaskEntry* entry = registry().findTasks(request.problem);
   if (!entry && registry().find(request.problem))
     throw std::invalid_argument(request.problem + " is a problem of one task: coopt.solve solves it");
   if (!entry)
     throw std::invalid_argument("unknown problem of several tasks '" + request.problem +
-                                "' (coopt.multi_task_problems() lists them)");
-  MultiTaskProblem problem = entry->make();
+                                "' (coopt.co_design_problems() lists them)");
+  CoDesignProblem problem = entry->make();
   validate(problem);
   study::SolveOptions options;
   options.ipopt = request.ipopt;

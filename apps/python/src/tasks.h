@@ -11,7 +11,7 @@
 #include <pybind11/pybind11.h>
 
 #include "coopt/io/solve_request.h"
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/study/solve_tasks.h"
 #include "native_result.h"
 
@@ -21,17 +21,17 @@ namespace coopt::python {
 /// solves each task alone with the same edits.
 class NativeTasks {
  public:
-  NativeTasks(MultiTaskProblem problem, study::SolveOptions options, study::MultiTaskReport report);
+  NativeTasks(CoDesignProblem problem, study::SolveOptions options, study::MultiTaskReport report);
 
   const study::MultiTaskReport& report() const { return *report_; }
-  const MultiTaskProblem& problem() const { return problem_; }
+  const CoDesignProblem& problem() const { return problem_; }
   const study::SolveOptions& options() const { return options_; }
   /// The tasks' results, in the report's order; they share the report (no copies).
   const std::vector<std::shared_ptr<NativeResult>>& results() const { return results_; }
   std::vector<std::string> paramNames() const;
 
  private:
-  MultiTaskProblem problem_;
+  CoDesignProblem problem_;
   study::SolveOptions options_;
   std::shared_ptr<const study::MultiTaskReport> report_;
   std::vector<std::shared_ptr<NativeResult>> results_;

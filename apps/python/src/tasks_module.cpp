@@ -16,7 +16,7 @@ namespace py = pybind11;
 namespace coopt::python {
 
 void bindTasks(py::module_& m) {
-  m.def("multi_task_problems", [] {
+  m.def("co_design_problems", [] {
     std::vector<std::tuple<std::string, std::string>> v;
     for (const MultiTaskEntry& e : registry().multiTaskEntries()) v.emplace_back(e.name, e.summary);
     return v;
@@ -26,7 +26,7 @@ void bindTasks(py::module_& m) {
       [](const std::string& name) {
         const MultiTaskEntry* entry = registry().findTasks(name);
         if (!entry) throw std::invalid_argument("unknown problem of several tasks '" + name + "'");
-        MultiTaskProblem problem = entry->make();
+        CoDesignProblem problem = entry->make();
         validate(problem);
         std::ostringstream out;
         io::describeTasks(out, problem);

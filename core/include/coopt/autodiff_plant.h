@@ -35,7 +35,7 @@ template <typename Functor>
 std::shared_ptr<const Plant> plantWithConstantsAsParameters(const Functor& functor);
 
 /// kHessian = false leaves the second derivatives out: dynamicsHessian() fills NaN, which a
-/// DesignCollocation reads as "cannot be evaluated". For wide plants differentiated once,
+/// PhaseCollocation reads as "cannot be evaluated". For wide plants differentiated once,
 /// like the sensitivity report's, whose HessianJets would not fit on the stack.
 template <typename Functor, bool kHessian = true>
 class AutoDiffPlant final : public FunctorPlant<Functor, Functor::kStates> {

@@ -29,7 +29,7 @@
 
 #include <Eigen/Core>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/open_loop_verification.h"
 #include "coopt/trajectory_problem.h"
 
@@ -61,12 +61,12 @@ struct BoundCheck {
 
 /// Check 1: the worst bound violation of z, over every variable of nlp (a non-finite
 /// variable counts as infinitely far out).
-BoundViolation worstVariableBound(DesignCollocation& nlp, const double* z);
+BoundViolation worstVariableBound(PhaseCollocation& nlp, const double* z);
 
 /// Check 2: the problem's state and input bounds at the verification's samples, on the
 /// collocation's polynomials (states and inputs) and on the re-simulation (states), each
 /// relative to the typical magnitudes of the problem's states and inputs (those of
-/// DesignCollocation::typicalMagnitudes() at a node).
+/// PhaseCollocation::typicalMagnitudes() at a node).
 void addSampledBounds(const TrajectoryProblem& problem, const Eigen::VectorXd& state_typical,
                       const Eigen::VectorXd& input_typical, const VerificationReport& verification,
                       BoundCheck& check);

@@ -3,7 +3,7 @@
 // (IntervalDefect::interpolate). The verification replays its inputs and compares with its
 // states; the residual error integrates how far it is from satisfying x' = f.
 //
-//   DesignCollocation nlp(problem, options);
+//   PhaseCollocation nlp(problem, options);
 //   ... solve ...
 //   CollocatedTrajectory c(problem.plant, options.transcription, nlp.trajectory(z));
 #pragma once
@@ -22,7 +22,7 @@ namespace coopt {
 
 class CollocatedTrajectory {
  public:
-  /// nodes: a row per node, as DesignCollocation::trajectory() returns for this
+  /// nodes: a row per node, as PhaseCollocation::trajectory() returns for this
   /// transcription. Throws std::invalid_argument if its shape does not fit the plant or
   /// the transcription's nodes per interval.
   CollocatedTrajectory(std::shared_ptr<const Plant> plant, Transcription transcription, Trajectory nodes);

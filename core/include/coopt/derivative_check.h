@@ -23,11 +23,11 @@
 
 #include <Eigen/Core>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 
 namespace coopt {
 
-class SharedDesignCollocation;
+class DesignCollocation;
 
 struct DerivativeCheckOptions {
   /// Each step as a fraction of its variable's typical magnitude.
@@ -57,10 +57,10 @@ struct DerivativeCheck {
 
 /// Checks the derivatives at z, the Hessian with sigma and the multipliers lambda
 /// (numConstraints() of them).
-DerivativeCheck checkDerivatives(DesignCollocation& nlp, const Eigen::VectorXd& z, double sigma,
+DerivativeCheck checkDerivatives(PhaseCollocation& nlp, const Eigen::VectorXd& z, double sigma,
                                  const Eigen::VectorXd& lambda, const DerivativeCheckOptions& options = {});
-/// The same for a shared-design NLP of several tasks (coopt/shared_design_collocation.h).
-DerivativeCheck checkDerivatives(SharedDesignCollocation& nlp, const Eigen::VectorXd& z, double sigma,
+/// The same for a shared-design NLP of several tasks (coopt/design_collocation.h).
+DerivativeCheck checkDerivatives(DesignCollocation& nlp, const Eigen::VectorXd& z, double sigma,
                                  const Eigen::VectorXd& lambda, const DerivativeCheckOptions& options = {});
 
 }  // namespace coopt

@@ -1,283 +1,184 @@
-// coopt/design_collocation.h: direct collocation with the design parameters as decision
-// variables (thesis ch. 3), for any plant plus parameter vector.
+// coopt/design_collocation.h: the co-design program (thesis ch. 3): one NLP whose variables
+// are the design p and the trajectories of every phase or task of a CoDesignProblem
+// (coopt/co_design_problem.h). A single problem is the one-phase program, the same NLP as
+// its phase's transcription (coopt/phase_collocation.h) to the bit: the same variables,
+// rows and entries in the same order.
 //
-//   coopt::DesignCollocation nlp(problem, options);
-//   coopt::IpoptSolver solver(ipopt_options);
-//   coopt::SolverResult r = solver.solve(nlp);
-//   coopt::Trajectory best = nlp.trajectory(r.z);
+//   coopt::DesignCollocation nlp(problem);                       // or (a TrajectoryProblem, options)
+//   coopt::SolverResult r = coopt::IpoptSolver(options).solve(nlp);
+//   Eigen::VectorXd z_steep = nlp.taskPoint(r.z.data(), 1);     // phase/task 1's own z
+//   coopt::Trajectory steep = nlp.task(1).trajectory(z_steep.data());
+//   Eigen::VectorXd lambda = nlp.binding("reach").multipliers(r.constraint_multipliers);
 //
-// Decision variables z = [x_0 u_0 | x_1 u_1 | ... | x_M u_M | p | h]: one [x u] per node in
-// time order, h one step (equal steps, t_f = N h) or N steps (free). On a given mesh
-// (CollocationOptions::mesh, knots at fractions tau_k of t_f) equal steps become h_i = c_i h
-// with c_i = N (tau_{i+1} - tau_i), still one variable h: each interval's derivatives in h
-// carry the factor c_i (c_i^2 on the Hessian's diagonal). With s nodes per
-// interval (coopt/interval_defect.h; s = 2 for trapezoid and hermite-simpson) there are
-// M + 1 = N (s - 1) + 1 nodes, and knot k is node k (s - 1). In the augmented formulation
-// the plant is AugmentedPlant, x carries alpha and the p block is empty. Constraints: each
-// interval's defects (for hermite-simpson eq. 3.9), the boundary rows A_0 x_0 = b_0 and
-// A_N x_N = b_N, and with free steps one row t_min <= sum h_i <= t_max.
+// Variables z = [phase 0's z, p in its place | phase 1's z without p | ... | eta], eta only
+// for the worst case. Constraints: each phase's rows in phase order, then the program terms
+// (each link psi(x_k at its last knot, x_{k+1} at its first, p), then each
+// ProgramConstraint), then (worst case) one row per task, w_k J_k(z_k) - eta <= 0, then one
+// row J_k <= its bound per task with a finite Task::objective_upper. Every phase's p columns
+// are the one shared p, so the phases are coupled only through p and the program terms: the
+// Jacobian is block diagonal plus p's columns and the terms' rows, and set-up grows linearly
+// with the phases. The program terms are bound to their columns through one mechanism (the
+// phases' own term rows', core/src/term_rows.h), with their traced sparsity.
 //
 // Pitfalls:
-//  1. Each evaluation at a new z first evaluates every node once (values, or values and
-//     Jet Jacobians); the objective, defects and Jacobian at that z all reuse it.
-//  2. Evaluation is not thread-safe: the object owns its workspace. It may use threads of
-//     its own (setThreads()): the nodes' and intervals' Jacobians and Hessians are split
-//     among them, each written by one thread and summed in a fixed order, so the values
-//     are bit-identical for any number of threads.
-//  3. An explicit CollocationOptions is taken as given (only knots = 0 falls back to the
-//     problem's); to solve as the problem intends, use the one-argument constructor or
-//     start from problem.defaults.
+//  1. With more than one phase, the shared formulation only (CollocationOptions::formulation):
+//     the augmented one puts a copy of p on every node of every phase.
+//  2. The p x p block of the Hessian sums the phases' blocks, in phase order, so the bits do
+//     not depend on anything but the point.
+//  3. A worst-case row's Jacobian is dense over its task's columns (an Nlp does not say
+//     which entries of its objective's gradient are structurally zero).
+//  4. A one-phase program's messages and labels are its phase's own (no "task NAME:").
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "coopt/collocation_options.h"
-#include "coopt/interval_defect.h"
-#include "coopt/multiplier_places.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/nlp.h"
-#include "coopt/trajectory_problem.h"
-#include "coopt/worker_pool.h"
+#include "coopt/phase_collocation.h"
+#include "coopt/program_constraint.h"
 
 namespace coopt {
 namespace detail {
 class TermRows;
 }
 
+/// Each task's own defaults (TrajectoryProblem::defaults), in task order.
+std::vector<CollocationOptions> tasksDefaults(const CoDesignProblem& problem);
+
 class DesignCollocation final : public Nlp {
  public:
-  /// Validates the problem and the options; throws std::invalid_argument naming what is wrong.
-  DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options);
-  /// With the problem's own defaults (knots, formulation, steps, quadrature).
-  explicit DesignCollocation(const TrajectoryProblem& problem)
-      : DesignCollocation(problem, problem.defaults) {}
-  /// Without the Hessian's pattern, most of the construction: for the constraints and their
-  /// Jacobian alone (the model constants' sensitivities, coopt/design_sensitivity.h).
-  /// hasHessian() is false and hessianValues() fails.
-  struct WithoutHessian {};
-  DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options, WithoutHessian);
+  /// One CollocationOptions per task. Validates; throws std::invalid_argument naming the task
+  /// (unless there is one) and what is wrong.
+  DesignCollocation(const CoDesignProblem& problem, const std::vector<CollocationOptions>& options);
+  explicit DesignCollocation(const CoDesignProblem& problem) : DesignCollocation(problem, tasksDefaults(problem)) {}
+  /// A single problem: its one-phase program (onePhase).
+  DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options)
+      : DesignCollocation(onePhase(problem), {options}) {}
+  explicit DesignCollocation(const TrajectoryProblem& problem) : DesignCollocation(problem, problem.defaults) {}
   ~DesignCollocation() override;
   DesignCollocation(const DesignCollocation&) = delete;
   DesignCollocation& operator=(const DesignCollocation&) = delete;
 
-  int numKnots() const { return knots_; }
-  int numIntervals() const { return knots_ - 1; }
-  /// Nodes: the knots plus each interval's interior collocation nodes.
-  int numNodes() const { return nodes_; }
-  const CollocationOptions& options() const { return options_; }
-  /// The plant the defects use: the problem's, or its AugmentedPlant.
-  const Plant& transcribedPlant() const { return *plant_; }
+  int numTasks() const { return static_cast<int>(tasks_.size()); }
+  PhaseCollocation& task(int k) { return *tasks_[k].nlp; }
+  const PhaseCollocation& task(int k) const { return *tasks_[k].nlp; }
+  const std::string& taskName(int k) const { return names_[k]; }
+  TaskCombination combination() const { return combination_; }
+  /// Task k's z, gathered from the program's z.
+  Eigen::VectorXd taskPoint(const double* z, int k) const;
+  /// The program's column of each of task k's columns, and the first of its rows.
+  const std::vector<int>& taskColumns(int k) const { return tasks_[k].columns; }
+  int firstTaskRow(int k) const { return tasks_[k].first_row; }
+  /// Task k's row J_k <= Task::objective_upper, or -1 if it has none.
+  int objectiveBoundRow(int k) const { return tasks_[k].bound_row; }
+  /// The worst case's row of task k (-1 for the weighted sum) and eta's column.
+  int worstCaseRow(int k) const { return worst_case_ ? worst_row0_ + k : -1; }
+  int etaColumn() const { return worst_case_ ? num_vars_ - 1 : -1; }
+  /// The shared design parameters: their number and their values at z (none in the augmented
+  /// formulation, where every node carries its copy).
+  int numParams() const { return static_cast<int>(param_columns_.size()); }
+  Eigen::VectorXd design(const double* z) const;
+  /// Phases: link l's rows (its outputs' rows follow the first).
+  int numLinks() const { return num_links_; }
+  int firstLinkRow(int l) const { return bindings_[l].first_row; }
+  /// A program term's rows by name: a link's (PhaseLink::name) or a ProgramConstraint's.
+  /// Throws std::out_of_range naming it if there is none.
+  const ConstraintBinding& binding(const std::string& name) const;
+  const std::vector<ConstraintBinding>& bindings() const { return bindings_; }
+  /// Task k's objective J_k (unweighted) at the program's z; NaN if not finite.
+  double taskObjective(const double* z, int k);
 
   int numVariables() const override { return num_vars_; }
   int numConstraints() const override { return num_cons_; }
   void variableBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override;
   void constraintBounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const override;
+  /// Each task's start, p from the first task's, eta the worst weighted objective there; or
+  /// the point given to setInitialPoint.
   Eigen::VectorXd initialPoint() const override;
+  /// Start from z itself (numVariables() values, else std::invalid_argument): a nearby
+  /// optimum of the same program, say the previous point of a front. Empty: the tasks' own.
+  void setInitialPoint(const Eigen::VectorXd& z);
   const std::vector<int>& jacobianRows() const override { return jac_rows_; }
   const std::vector<int>& jacobianCols() const override { return jac_cols_; }
-
   bool objective(const double* z, double& value) override;
   bool objectiveGradient(const double* z, double* gradient) override;
   bool constraints(const double* z, double* values) override;
   bool jacobianValues(const double* z, double* values) override;
-
-  /// The exact Hessian of the Lagrangian: per interval, the lower triangle over its nodes,
-  /// p and its step, without the entries that are structurally zero (derived at construction
-  /// from the plant's and costs' traced patterns, design_collocation_patterns.cpp); the plant's weighted Hessian is evaluated once per node,
-  /// with the weights of every term that touches it.
-  bool hasHessian() const override { return with_hessian_; }
+  bool hasHessian() const override { return true; }
   const std::vector<int>& hessianRows() const override { return hess_rows_; }
   const std::vector<int>& hessianCols() const override { return hess_cols_; }
   bool hessianValues(const double* z, double sigma, const double* lambda, double* values) override;
-
-  /// Scale factors from the bounds and the initial point, physics-free: each state, input,
-  /// parameter and step by 1 / its typicalMagnitude() (coopt/typical_magnitude.h), each
-  /// defect row like its state per typical step, each boundary row by 1 / |A| times the
-  /// typical magnitudes, the objective by 1 (core/src/design_collocation_scaling.cpp).
+  /// Each task's factors on its columns and rows (p's from the first task); eta and the worst
+  /// case's rows like the first task's objective; a link's row r like the later phase's
+  /// state r, a program constraint's rows by 1.
   bool scaleFactors(double& objective, Eigen::Ref<Eigen::VectorXd> variables,
                     Eigen::Ref<Eigen::VectorXd> constraints) const override;
 
-  /// Each variable's typical magnitude, the reciprocal of scaleFactors()' variables: the
-  /// unit the solver's tolerances and bound relaxation are relative to (coopt/bound_check.h).
-  Eigen::VectorXd typicalMagnitudes() const;
-
-  /// z packed from a trajectory with a row per node (times are read only at the knots: t_f
-  /// and, with free steps, the step lengths).
-  Eigen::VectorXd pack(const Trajectory& trajectory) const;
-  /// z from a trajectory sampled anywhere (the problem's guess on its knots, or another
-  /// mesh's solution): each node takes the linear interpolant at its time, scaled to the
-  /// same duration. The warm start of a mesh refinement.
-  Eigen::VectorXd packResampled(const Trajectory& trajectory) const;
-  /// Start the solver from this trajectory (resampled onto this mesh, see packResampled)
-  /// instead of the problem's guess: a warm start from another mesh or an earlier solve.
-  void setInitialGuess(const Trajectory& trajectory) { warm_start_ = packResampled(trajectory); }
-  /// The trajectory in the problem's own terms, a row per node; alpha is the node average
-  /// in the augmented formulation (as in thesis section 4.3).
-  Trajectory trajectory(const double* z) const;
-  /// Largest absolute defect (the dynamics rows of constraints()) at z.
-  double maxDefect(const double* z);
-
-  /// What constraint row `row` is, in the problem's terms: "defect of qd_fl, interval 12
-  /// (t = 0.039 to 0.043 s), node 1 of 2", "final condition q_y = -3.14159", "duration".
+  /// "task steep: defect of qd_y, interval 12 (...)", "worst case of task steep",
+  /// "constraint reach, output 0"; a one-phase program's rows as its phase labels them.
   std::string constraintLabel(int row, const double* z) const;
-  /// What variable `index` is: "u_fl at node 40 (t = 0.133 s)", "alpha_m", "step 3".
+  /// "task steep: u_fl at node 40 (...)", "alpha_m" (the shared design), "eta (the worst case)".
   std::string variableLabel(int index, const double* z) const;
-  /// The first non-finite quantity at z in time order: a non-finite entry of z itself or
-  /// of a node's dynamics, e.g. "f(qd_y) at node 3 (t = 0.012 s)"; empty if all are finite.
+  /// The first non-finite quantity at z in phase order (PhaseCollocation::firstNonFinite),
+  /// named by its task when there are several; empty if all are finite.
   std::string firstNonFinite(const double* z) const;
-  /// Largest spread (max - min over knots) of each alpha copy; zeros when shared.
-  Eigen::VectorXd paramSpread(const double* z) const;
+  /// Which task a row or column belongs to (-1: the shared p, eta or a program row).
+  int taskOfRow(int row) const;
+  int taskOfColumn(int column) const;
 
-  /// The entry of z holding state `state` at knot `knot` (0 .. numKnots() - 1).
-  int knotStateColumn(int knot, int state) const { return knotOffset(knot) + state; }
-  /// The entries of z holding design parameter j: one in the shared formulation, one per
-  /// node in the augmented (where alpha is part of every node's state).
-  std::vector<int> parameterColumns(int j) const;
-  /// The rows of constraints(): each interval's defects come first, numDefectBlocks() blocks
-  /// of transcribedPlant().numStates() rows each; the boundary and duration rows follow.
-  int numDefectRows() const { return defect_rows_; }
-  /// Whether row r < numDefectRows() is a defect, rather than a bounded midpoint state
-  /// (CollocationOptions::bound_midpoints), which follows an interval's defects.
-  bool isDefectRow(int r) const { return r % defect_->rows() < defect_->rows() - defect_->boundRows(); }
-  int numDefectBlocks() const { return (defect_->rows() - defect_->midpointConstraintRows()) / nx_; }
-  /// Row k of interval i's path constraints at the midpoint (PathConstraint::at_midpoints), and
-  /// which constraint and output row k of each interval is.
-  int midpointConstraintRow(int interval, int k) const {
-    return (interval + 1) * defect_->rows() - defect_->midpointConstraintRows() + k;
-  }
-  int numMidpointConstraintRows() const { return defect_->midpointConstraintRows(); }
-  std::pair<const PathConstraint*, int> midpointConstraint(int k) const;
-  int defectRow(int interval, int block, int state) const {
-    return interval * defect_->rows() + block * nx_ + state;
-  }
-
-  /// The rows of the problem language's constraints (coopt/problem_terms.h) follow every
-  /// other row: path constraints node by node, then boundary, then design constraints.
-  int firstTermRow() const { return term_row0_; }
-  /// What a term row is: its constraint's kind ("path", "boundary", "integral", "design"),
-  /// name, output, and node (-1 unless a path constraint).
-  struct TermRow {
-    const char* kind;
-    const NamedConstraint* constraint;
-    int output, node;
-  };
-  TermRow termRow(int row) const;
-  /// Where each variable and row sits on the mesh: what carries this NLP's multipliers to
-  /// another mesh of the same problem and transcription (coopt/multiplier_places.h).
-  MultiplierPlaces multiplierPlaces() const;
-  /// The value of each Mayer term (coopt/problem_terms.h), unweighted, at z.
-  Eigen::VectorXd mayerValues(const double* z) const;
-
-  /// Evaluate the Jacobian and Hessian with this many threads, the caller's included
-  /// (0 = the hardware's; 1, the default, = the caller's only). Same values for any count.
+  /// Threads each task's evaluations use (PhaseCollocation::setThreads).
   void setThreads(int threads);
-  int threads() const { return pool_->size(); }
-
-  /// Number of node dynamics evaluations with a Jacobian since construction (for tests and
-  /// benchmarks).
-  long nodeJacobianEvaluations() const { return node_jacobian_evals_; }
 
  private:
-  int stride() const { return nx_ + nu_; }
-  int nodeOffset(int n) const { return n * stride(); }
-  int firstNode(int interval) const { return interval * (s_ - 1); }
-  int knotOffset(int k) const { return nodeOffset(firstNode(k)); }
-  int paramOffset() const { return nodes_ * stride(); }
-  int stepOffset() const { return paramOffset() + np_; }
-  double step(const double* z, int interval) const;
-  // dh_i/d(its step variable): the mesh's c_i with equal steps, 1 with free ones.
-  double stepFactor(int interval) const;
-  int stepColumn(int interval) const { return stepOffset() + (num_steps_ > 1 ? interval : 0); }
-  const double* params(const double* z) const { return z + paramOffset(); }
-  bool updateNodes(const double* z, bool with_jacobian);
-  double intervalCost(const double* z, int interval, Eigen::RowVectorXd* gradient);
-  void buildJacobianPattern();
-  // The problem language's rows and costs (design_collocation_terms.cpp).
-  void addTerms();
-  std::vector<std::pair<int, double>> nodeTime(int n) const;
-  std::vector<std::pair<int, double>> finalTime() const;
-  int paramColumn(int n, int j) const;
-  // Everything but the Jacobian and Hessian patterns: the public constructor derives them,
-  // the stand-in derivePatterns() evaluates takes them dense.
-  struct PatternsLater {};
-  DesignCollocation(const TrajectoryProblem& problem, const CollocationOptions& options, PatternsLater);
-  // The pattern of each interval's lower triangle, keeping the entries `keep` marks
-  // non-zero (all of them when keep is empty); see design_collocation_patterns.cpp.
-  void buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep);
-  // Both patterns without the structural zeros, from the plant's and costs' patterns
-  // (Plant::dynamicsPattern, RunningCost::pattern, FinalCost::pattern); dense if that fails.
-  void derivePatterns();  // the Hessian's too unless built WithoutHessian
-  // The stand-ins' analysis derivePatterns() uses, done once per structure in a process.
-  struct StandInPatterns;
-  std::shared_ptr<const StandInPatterns> analyseStandIn() const;
-  // The trapezoid cost quadrature's second derivatives (CostQuadrature::kTrapezoid).
-  void addTrapezoidCostHessian(int interval, double sigma, double h, Eigen::Ref<Eigen::MatrixXd> block,
-                               double* cost_weights);
-  // What one thread evaluates with: its own defect (which owns workspace) and scratch.
-  struct Worker {
-    std::unique_ptr<IntervalDefect> defect;
-    Eigen::MatrixXd interval_jacobian, node_hessian, cost_hessian;
-    Eigen::VectorXd interval_defect;
+  struct TaskBlock {
+    std::unique_ptr<PhaseCollocation> nlp;
+    double weight = 1.0;
+    std::vector<int> columns;        // the program's column of each of the task's columns
+    int first_row = 0;
+    std::vector<double> z;           // the task's point, gathered (workspace)
+    std::vector<double> gradient, values;  // workspace for its gradient, Jacobian and Hessian values
+    std::vector<int> hessian_entry;  // the program's Hessian entry of each of the task's entries
+    int worst_jacobian_start = 0;    // its worst-case row's first Jacobian entry
+    double objective_upper = 1e20;
+    int bound_row = -1, bound_jacobian_start = 0;  // its row J_k <= objective_upper, if any
   };
-  Worker makeWorker() const;
-  // Interval i's own Hessian terms into its block; its nodes' weights into its own slots.
-  bool addIntervalHessian(const double* z, int i, double sigma, const double* lambda, Worker& worker);
-  // Adds node n's f and l Hessians, with the weights gathered, to its interval's block.
-  void addNodeHessian(const double* z, int n, Worker& worker);
-  // The weights of node n's f and l Hessians: its intervals' slots, summed in time order.
-  void gatherNodeWeights(int n);
+  void addTask(const Task& spec, const CollocationOptions& options, bool single,
+               std::map<std::pair<int, int>, int>& design_entries);
+  // A row of J_k: its Jacobian entries (task k's columns, then eta if with_eta), and the
+  // gradient they hold times `coefficient`.
+  void addObjectiveRow(int row, int k, bool with_eta);
+  bool fillObjectiveRow(const double* zk, int k, double coefficient, double* entries);
+  // Gathers task k's point.
+  const double* gather(const double* z, int k);
+  // The links and program constraints as rows of terms_ (design_collocation_terms.cpp).
+  void addProgramTerms(const CoDesignProblem& problem);
+  // The column of a named variable (a linear combination: a duration is a sum of steps).
+  std::vector<std::pair<int, double>> columnsOf(const CoDesignProblem& problem, const ProgramVariable& v,
+                                                const std::string& constraint) const;
+  int taskIndex(const std::string& phase, const std::string& constraint) const;
+  bool single() const { return tasks_.size() == 1; }
 
-  TrajectoryProblem problem_;  // in transcribed (possibly augmented) terms
-  TrajectoryProblem original_;
-  CollocationOptions options_;
-  std::shared_ptr<const Plant> plant_;
-  std::unique_ptr<IntervalDefect> defect_;
-  int knots_, s_, nodes_, nx_, nu_, np_, base_nx_, num_steps_, num_vars_, num_cons_;
-  int defect_rows_, initial_rows_, final_rows_;
-  bool with_hessian_ = true;  // false: built WithoutHessian
-  std::vector<int> jac_rows_, jac_cols_;
-  std::vector<std::pair<int, int>> interval_jacobian_entries_;  // (row, col), row by row
-  std::vector<int> hess_rows_, hess_cols_;
-  std::vector<std::vector<int>> hess_index_;  // per interval: its lower triangle's entries, or -1
-  // The same map read the other way, for a scatter every thread can share: entry e of the
-  // Hessian's values sums hess_sources_[hess_source_start_[e] .. [e + 1]), each an
-  // (interval, place in its block's column-major data), in interval order (the order of a
-  // single thread's sum, so the bits do not depend on the threads).
-  std::vector<int> hess_source_start_;
-  std::vector<std::pair<int, int>> hess_sources_;
-
-  // Workspace, reused across evaluations.
-  std::vector<NodeDynamics> node_;
-  std::vector<double> node_cost_;
-  std::vector<Eigen::VectorXd> node_cost_grad_;
-  Eigen::MatrixXd interval_jacobian_;
-  Eigen::VectorXd interval_defect_, final_grad_;
-  Eigen::RowVectorXd interval_cost_row_;  // d(interval cost)/d[w p h]
-  std::vector<Eigen::MatrixXd> hess_block_;     // per interval, over [w p h]
-  std::vector<Eigen::VectorXd> node_weight_;    // weights of each node's f Hessian
-  std::vector<double> node_cost_weight_;        // weight of each node's l Hessian
-  // The same, as each interval adds them: slot i s + j for interval i's node j.
-  std::vector<Eigen::VectorXd> slot_weight_;
-  std::vector<double> slot_cost_weight_;
-  Eigen::MatrixXd final_hessian_;
-  std::unique_ptr<WorkerPool> pool_;
-  std::vector<Worker> workers_;  // one per thread of pool_
-  std::vector<char> chunk_ok_;   // per thread of pool_: its chunk evaluated (no allocation per call)
-  bool allChunksOk() const;
-  // The running cost's pattern: no curvature (no Hessian terms), or constant (l's gradient
-  // zero too: the objective's gradient is d/dh only, the bat's t_f).
-  bool cost_curved_ = true, cost_constant_ = false;
-  Eigen::VectorXd cost_gradient_;  // a constant l's objective gradient, once known
-  Eigen::VectorXd warm_start_;  // empty: start from the problem's guess
-  std::vector<double> step_scale_;  // c_i = N (tau_{i+1} - tau_i): h_i = c_i h with equal steps
-  std::vector<double> cached_z_;
-  bool cached_values_ = false, cached_jacobians_ = false, nodes_finite_ = false;
-  long node_jacobian_evals_ = 0;
+  std::vector<TaskBlock> tasks_;
+  std::vector<std::string> names_;
+  TaskCombination combination_;
+  bool worst_case_ = false;
+  int num_vars_ = 0, num_cons_ = 0, worst_row0_ = 0;
+  std::vector<int> param_columns_;  // the program's column of each shared design parameter
+  std::vector<int> column_task_;    // per column: its task, -1 for p and eta
+  std::vector<int> jac_rows_, jac_cols_, hess_rows_, hess_cols_;
+  // The program terms: links first, then ProgramConstraints, their rows after the tasks'.
   std::unique_ptr<detail::TermRows> terms_;
-  std::vector<TermRow> term_rows_;  // one per term row
-  int term_row0_ = 0;
+  std::vector<ConstraintBinding> bindings_;
+  std::vector<std::shared_ptr<const TermFunction>> term_functions_;  // what terms_ points to
+  std::vector<std::string> binding_label_;  // per binding: "link touchdown (flight to stance)"
+  Eigen::VectorXd terms_lower_, terms_upper_;  // per program term row
+  std::vector<int> terms_scale_column_;  // per program term row: the column it scales like, or -1 (by 1)
+  int num_links_ = 0, terms_row0_ = 0, terms_jacobian_start_ = 0;
+  Eigen::VectorXd start_;  // setInitialPoint's; empty: the tasks' own starts
 };
 
 }  // namespace coopt

@@ -23,7 +23,7 @@
 
 #include <Eigen/Core>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/nlp.h"
 #include "coopt/trajectory_problem.h"
 
@@ -69,12 +69,12 @@ struct ConstraintSensitivity {
 
 /// One entry per output of each named constraint, in the order of the NLP's rows. lambda:
 /// the solver's constraint multipliers at z (Ipopt's signs).
-std::vector<ConstraintSensitivity> constraintSensitivities(DesignCollocation& nlp, const double* z,
+std::vector<ConstraintSensitivity> constraintSensitivities(PhaseCollocation& nlp, const double* z,
                                                            const Eigen::VectorXd& lambda);
 
 /// Every design parameter's figure (see above), then every model constant's. `problem` is
 /// the one `nlp` was built from; z and the multipliers are the solver's at its optimum.
-std::vector<ParameterSensitivity> designSensitivities(const TrajectoryProblem& problem, DesignCollocation& nlp,
+std::vector<ParameterSensitivity> designSensitivities(const TrajectoryProblem& problem, PhaseCollocation& nlp,
                                                       const double* z, const Multipliers& multipliers);
 
 }  // namespace coopt

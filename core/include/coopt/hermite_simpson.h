@@ -9,7 +9,7 @@
 // The knot values f0, f1 and their Jet Jacobians come in precomputed; only the midpoint
 // calls the plant. The running cost's own quadrature is Simpson's rule with l at (c, u_mid).
 // With bound_midpoints, c itself follows the defects as nx more rows (boundRows()), which
-// DesignCollocation bounds like the states; then each MidpointConstraint's g(c, u_mid, p),
+// PhaseCollocation bounds like the states; then each MidpointConstraint's g(c, u_mid, p),
 // a row per output, chained through dc/d[w p h] like the defect's midpoint term.
 #pragma once
 

@@ -1,5 +1,5 @@
 // coopt/interval_defect.h: how one interval's dynamics become defect constraints, the part
-// of a transcription that DesignCollocation delegates to (coopt/collocation_options.h
+// of a transcription that PhaseCollocation delegates to (coopt/collocation_options.h
 // lists them: trapezoid, hermite-simpson, lgl3, lgl4, lgl5).
 //
 // An interval [t_i, t_i + h] carries s nodes at t_i + tau_j h, 0 = tau_0 < ... < tau_{s-1} = 1.
@@ -9,11 +9,11 @@
 // the intervals that touch it). Interval Jacobians have the columns [w | p | h] and are the
 // chain rule through those node Jacobians: nothing here differentiates physics by hand.
 // Second derivatives come the same way: each interval adds what its formulas contribute
-// and names the weight each node's f Hessian takes, and DesignCollocation evaluates every
+// and names the weight each node's f Hessian takes, and PhaseCollocation evaluates every
 // node's weighted Hessian (Plant::dynamicsHessian) once for all the terms that touch it.
 //
 // Pitfalls:
-//  1. An IntervalDefect owns workspace: one per DesignCollocation, not shared across threads.
+//  1. An IntervalDefect owns workspace: one per PhaseCollocation, not shared across threads.
 //  2. interpolate() is the transcription's own polynomial; it satisfies the dynamics only
 //     at the collocation points, and only where the defects vanish.
 #pragma once
@@ -40,7 +40,7 @@ struct NodeDynamics {
 /// A path constraint also enforced at each interval's midpoint (PathConstraint::at_midpoints):
 /// g reads the first numStates() entries of the transcription's midpoint state, its midpoint
 /// input, and p: the parameters, or in the augmented formulation the midpoint state's
-/// entries from alpha_offset on. It never reads t (DesignCollocation checks).
+/// entries from alpha_offset on. It never reads t (PhaseCollocation checks).
 struct MidpointConstraint {
   const TermFunction* g = nullptr;
   int alpha_offset = -1;

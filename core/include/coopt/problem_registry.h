@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/trajectory_problem.h"
 
 namespace coopt {
@@ -21,11 +21,11 @@ struct ProblemEntry {
   std::function<TrajectoryProblem()> make;
 };
 
-/// A problem of several tasks sharing one design (coopt/multi_task_problem.h).
+/// A problem of several tasks sharing one design (coopt/co_design_problem.h).
 struct MultiTaskEntry {
   std::string name;
   std::string summary;
-  std::function<MultiTaskProblem()> make;
+  std::function<CoDesignProblem()> make;
 };
 
 class ProblemRegistry {

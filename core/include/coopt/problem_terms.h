@@ -9,7 +9,7 @@
 //   coopt::addMayerCost(problem, "mass", TotalMassCost{}, /*weight=*/0.0);
 //   coopt::addPeriodicity(problem, "periodic", {0, 1});   // x_N[i] = x_0[i]
 //
-// How each is transcribed (DesignCollocation):
+// How each is transcribed (PhaseCollocation):
 //   path       g(x, u, p, t) within [lower, upper] at every node: the knots and each
 //              transcription's interior nodes (lglN); t is the node's time, linear in the steps.
 //              Compressed hermite-simpson has no interior node, so its cubic may cut through

@@ -1,6 +1,6 @@
 // coopt/typical_magnitude.h: how large a quantity typically is, from what is known before
-// the solve: its bounds and its values in the initial guess. DesignCollocation scales each
-// variable by the reciprocal (DesignCollocation::scaleFactors), so that the bat's shifter
+// the solve: its bounds and its values in the initial guess. PhaseCollocation scales each
+// variable by the reciprocal (PhaseCollocation::scaleFactors), so that the bat's shifter
 // (centimetres), its pitch (radians) and its masses (tens of grams in kilograms) all move
 // by about one in the solver's units.
 #pragma once

@@ -9,7 +9,7 @@
 // count and size, runs chunk 0 on the calling thread and the others on the pool's threads,
 // and waits for all of them. A job that writes only its own indices' outputs, each computed
 // in a fixed order, gives bit-identical results for any number of threads: that is how
-// DesignCollocation stays byte-reproducible.
+// PhaseCollocation stays byte-reproducible.
 //
 // WHY NOT A GENERAL THREAD POOL. An evaluation dispatches a few jobs of 0.1 to 1 ms each,
 // a few microseconds apart (the Jacobian's two, then the Hessian's two). A pool thread

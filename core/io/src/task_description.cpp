@@ -64,12 +64,12 @@ std::string joined(const std::vector<std::string>& words) {
 
 }  // namespace
 
-std::string sizesLine(const MultiTaskProblem& problem) {
+std::string sizesLine(const CoDesignProblem& problem) {
   return std::to_string(problem.tasks.size()) + (problem.phased() ? " phases, " : " tasks, ") +
          std::to_string(problem.tasks.front().problem.plant->numParams()) + " design parameters";
 }
 
-void describeTasks(std::ostream& out, const MultiTaskProblem& problem) {
+void describeTasks(std::ostream& out, const CoDesignProblem& problem) {
   const Task& first = problem.tasks.front();
   out << problem.name << ": " << problem.description << "\n" << sizesLine(problem) << "\n";
   if (problem.phased()) {  // one trajectory: the phases in time order, joined by their links

@@ -20,7 +20,7 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-std::vector<std::string> designConstraintNames(const MultiTaskProblem& problem) {
+std::vector<std::string> designConstraintNames(const CoDesignProblem& problem) {
   std::vector<std::string> names;
   for (const DesignConstraint& c : problem.tasks.front().problem.design_constraints) names.push_back(c.name);
   return names;
@@ -28,7 +28,7 @@ std::vector<std::string> designConstraintNames(const MultiTaskProblem& problem) 
 
 // What a prefixed key may not change, or "": the design is one for all tasks (validate
 // refuses tasks whose designs differ), and one Ipopt solves them all.
-std::string sharedOnly(const study::ProblemEdit& e, const MultiTaskProblem& problem) {
+std::string sharedOnly(const study::ProblemEdit& e, const CoDesignProblem& problem) {
   const std::vector<std::string> params = problem.tasks.front().problem.plant->paramNames();
   if (const auto* b = std::get_if<study::edit::Bounds>(&e); b && contains(params, b->name))
     return b->name + " is a design parameter, which the tasks share";
@@ -41,7 +41,7 @@ std::string sharedOnly(const study::ProblemEdit& e, const MultiTaskProblem& prob
 
 // parseEdit on task k's problem, its messages naming the whole key and pointing at the
 // multi-task problem's description (the task's problem is not in the registry).
-study::ProblemEdit parseOn(const Setting& s, const std::string& whole_key, const MultiTaskProblem& problem, size_t k) {
+study::ProblemEdit parseOn(const Setting& s, const std::string& whole_key, const CoDesignProblem& problem, size_t k) {
   TrajectoryProblem named = problem.tasks[k].problem;
   named.name = problem.name;
   try {
@@ -54,7 +54,7 @@ study::ProblemEdit parseOn(const Setting& s, const std::string& whole_key, const
   }
 }
 
-TaskEdit parseTaskEdit(const Setting& s, const MultiTaskProblem& problem) {
+TaskEdit parseTaskEdit(const Setting& s, const CoDesignProblem& problem) {
   const std::string& key = s.first;
   if (key.rfind(kPrefix, 0) != 0) {  // every task
     const study::ProblemEdit e = parseOn(s, key, problem, 0);
@@ -90,13 +90,13 @@ TaskEdit parseTaskEdit(const Setting& s, const MultiTaskProblem& problem) {
 
 }  // namespace
 
-std::vector<TaskEdit> parseTaskEdits(const std::vector<Setting>& settings, const MultiTaskProblem& problem) {
+std::vector<TaskEdit> parseTaskEdits(const std::vector<Setting>& settings, const CoDesignProblem& problem) {
   std::vector<TaskEdit> edits;
   for (const Setting& s : settings) edits.push_back(parseTaskEdit(s, problem));
   return edits;
 }
 
-void applyTaskSettings(const std::vector<Setting>& settings, MultiTaskProblem& problem, study::SolveOptions& shared) {
+void applyTaskSettings(const std::vector<Setting>& settings, CoDesignProblem& problem, study::SolveOptions& shared) {
   const std::vector<TaskEdit> edits = parseTaskEdits(settings, problem);
   // Each task as a single problem's setup: its defaults are its collocation options.
   std::vector<study::SolveSetup> setups;
@@ -118,7 +118,7 @@ void applyTaskSettings(const std::vector<Setting>& settings, MultiTaskProblem& p
       }
     }
   }
-  MultiTaskProblem edited = problem;
+  CoDesignProblem edited = problem;
   for (size_t k = 0; k < setups.size(); ++k) {
     try {
       validate(setups[k].problem);
@@ -134,7 +134,7 @@ void applyTaskSettings(const std::vector<Setting>& settings, MultiTaskProblem& p
   shared = std::move(edited_shared);
 }
 
-std::vector<std::string> sharedOnlyKeys(const MultiTaskProblem& problem) {
+std::vector<std::string> sharedOnlyKeys(const CoDesignProblem& problem) {
   std::vector<std::string> keys;
   const std::vector<std::string> params = problem.tasks.front().problem.plant->paramNames();
   for (const std::string& p : params) keys.push_back("bounds." + p);

@@ -72,7 +72,7 @@ std::string tasksDocument(const std::vector<study::MultiTaskReport>& combination
   return doc.dump(1) + "\n";
 }
 
-std::string taskFrontTable(const MultiTaskProblem& problem, const study::TaskFront& front) {
+std::string taskFrontTable(const CoDesignProblem& problem, const study::TaskFront& front) {
   auto number = [](double v) { return json(v).dump(); };  // the shortest text that reads back the same
   std::string csv = "epsilon," + front.task + ",others";
   for (const Task& t : problem.tasks) csv += ",J_" + t.name;

@@ -48,7 +48,7 @@ Eigen::VectorXd resetStart(const PhaseLink& link, const Eigen::VectorXd& x_minus
 
 }  // namespace
 
-std::vector<ChainedReplay> replayThroughLinks(const MultiTaskProblem& problem, const std::vector<TaskReport>& phases,
+std::vector<ChainedReplay> replayThroughLinks(const CoDesignProblem& problem, const std::vector<TaskReport>& phases,
                                               const Eigen::VectorXd& params, const VerificationOptions& options) {
   std::vector<ChainedReplay> chain;
   if (phases.empty() || !phases.front().report.verification.finite) return chain;

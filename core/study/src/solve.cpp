@@ -8,9 +8,10 @@
 #include <string>
 
 #include "coopt/collocated_trajectory.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/ipopt_solver.h"
 #include "coopt/multiplier_places.h"
+#include "coopt/phase_collocation.h"
 #include "point_report.h"
 
 namespace coopt::study {
@@ -31,21 +32,6 @@ std::vector<DrawingFrame> drawFrames(const Drawing& drawing, const CollocatedTra
   return frames;
 }
 
-// A guess the model cannot evaluate is the user's error, not the solver's. Ipopt starts
-// from the guess moved into the bounds, so that is the point checked (a design parameter
-// fixed at a value the dynamics divide by shows up here).
-Eigen::VectorXd checkStartIsFinite(DesignCollocation& nlp, const std::string& name, bool warm) {
-  Eigen::VectorXd z0 = nlp.initialPoint(), lo(nlp.numVariables()), hi(nlp.numVariables());
-  nlp.variableBounds(lo, hi);
-  z0 = z0.cwiseMax(lo).cwiseMin(hi);
-  Eigen::VectorXd g0(nlp.numConstraints());
-  if (!z0.allFinite() || !nlp.constraints(z0.data(), g0.data()))
-    throw std::invalid_argument("problem '" + name + "': the dynamics are not finite at the " +
-                                (warm ? "warm start" : "initial guess") + ", first at " +
-                                nlp.firstNonFinite(z0.data()));
-  return z0;
-}
-
 // Multipliers for the Hessian's check where no solver has any yet: fixed, of both signs,
 // none zero, so every constraint's second derivatives count.
 Eigen::VectorXd checkMultipliers(int m) {
@@ -57,7 +43,7 @@ Eigen::VectorXd checkMultipliers(int m) {
 // The bounds of a point: its variables, then the states and inputs between its nodes,
 // each relative to the typical magnitude at the first node (a node's variables are
 // [x u] of the problem, or [x alpha u] in the augmented formulation).
-BoundCheck checkBounds(const TrajectoryProblem& problem, DesignCollocation& nlp, const double* z,
+BoundCheck checkBounds(const TrajectoryProblem& problem, PhaseCollocation& nlp, const double* z,
                        const VerificationReport& verification) {
   BoundCheck check;
   check.returned_point = worstVariableBound(nlp, z);
@@ -71,7 +57,7 @@ BoundCheck checkBounds(const TrajectoryProblem& problem, DesignCollocation& nlp,
 
 // The check of a point against the physics and its bounds: defects, residual,
 // re-simulation, bounds at and between the nodes.
-void verify(const TrajectoryProblem& problem, DesignCollocation& nlp, const double* z,
+void verify(const TrajectoryProblem& problem, PhaseCollocation& nlp, const double* z,
             const VerificationOptions& options, SolveReport& r) {
   r.max_defect = nlp.maxDefect(z);
   const CollocatedTrajectory collocated(problem.plant, r.options.transcription, r.trajectory);
@@ -85,11 +71,55 @@ void verify(const TrajectoryProblem& problem, DesignCollocation& nlp, const doub
 
 }  // namespace
 
+Eigen::VectorXd checkStartIsFinite(DesignCollocation& nlp, const std::string& name, bool warm) {
+  // A guess the model cannot evaluate is the user's error, not the solver's. Ipopt starts
+  // from the guess moved into the bounds, so that is the point checked (a design parameter
+  // fixed at a value the dynamics divide by shows up here).
+  Eigen::VectorXd z0 = nlp.initialPoint(), lo(nlp.numVariables()), hi(nlp.numVariables());
+  nlp.variableBounds(lo, hi);
+  z0 = z0.cwiseMax(lo).cwiseMin(hi);
+  Eigen::VectorXd g0(nlp.numConstraints());
+  if (!z0.allFinite() || !nlp.constraints(z0.data(), g0.data()))
+    throw std::invalid_argument("problem '" + name + "': the dynamics are not finite at the " +
+                                (warm ? "warm start" : "initial guess") + ", first at " +
+                                nlp.firstNonFinite(z0.data()));
+  return z0;
+}
+
+IpoptOptions fromNearbyOptimum(IpoptOptions ipopt, double mu_init) {
+  const bool given = std::any_of(ipopt.raw.begin(), ipopt.raw.end(), [](const auto& kv) { return kv.first == "mu_init"; });
+  if (mu_init > 0.0 && !given) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", mu_init);
+    ipopt.raw.emplace_back("mu_init", text);
+  }
+  return ipopt;
+}
+
+SolverResult taskShare(DesignCollocation& nlp, const SolverResult& program, int k) {
+  if (nlp.numTasks() == 1) return program;  // the phase's own NLP: its result as it is
+  SolverResult r;
+  static_cast<SolverStats&>(r) = program;
+  if (program.z.size() != nlp.numVariables()) return r;
+  const PhaseCollocation& task = nlp.task(k);
+  r.z = nlp.taskPoint(program.z.data(), k);
+  r.objective = nlp.taskObjective(program.z.data(), k);
+  r.constraint_multipliers = program.constraint_multipliers.segment(nlp.firstTaskRow(k), task.numConstraints());
+  const std::vector<int>& columns = nlp.taskColumns(k);
+  r.lower_bound_multipliers.resize(columns.size());
+  r.upper_bound_multipliers.resize(columns.size());
+  for (size_t c = 0; c < columns.size(); ++c) {
+    r.lower_bound_multipliers(c) = program.lower_bound_multipliers(columns[c]);
+    r.upper_bound_multipliers(c) = program.upper_bound_multipliers(columns[c]);
+  }
+  return r;
+}
+
 CollocationOptions collocationOf(const TrajectoryProblem& problem, const SolveOptions& options) {
   return options.collocation ? *options.collocation : problem.defaults;
 }
 
-void reportPoint(const TrajectoryProblem& problem, DesignCollocation& nlp, const SolverResult& result,
+void reportPoint(const TrajectoryProblem& problem, PhaseCollocation& nlp, const SolverResult& result,
                  const NlpLayout& layout, const SolveOptions& options, SolveReport& r) {
   r.problem = identityOf(problem);
   r.options = nlp.options();
@@ -121,12 +151,14 @@ void reportPoint(const TrajectoryProblem& problem, DesignCollocation& nlp, const
 namespace {
 
 SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& options) {
+  // The one-phase program: the same NLP as the phase's own transcription, to the bit.
   DesignCollocation nlp(problem, collocationOf(problem, options));
+  PhaseCollocation& phase = nlp.task(0);
   nlp.setThreads(options.threads);
-  if (options.warm_start) nlp.setInitialGuess(*options.warm_start);
+  if (options.warm_start) phase.setInitialGuess(*options.warm_start);
   const Eigen::VectorXd z0 = checkStartIsFinite(nlp, problem.name, options.warm_start.has_value());
   SolveReport r;
-  const NlpLayout layout{problem.name, nlp.numVariables(), nlp.numConstraints(), nlp.options()};
+  const NlpLayout layout{problem.name, nlp.numVariables(), nlp.numConstraints(), phase.options()};
   // Duals belong with their optimum's point, on its own rows and columns or carried to
   // this mesh's from another mesh of the same transcription.
   const NlpMultipliers* duals = nullptr;
@@ -138,9 +170,9 @@ SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& opti
       duals = &given.values;
     } else if (near && sameTranscription(given.layout, layout)) {
       try {  // the layout they index (a saved file's: it may not be this problem's at all)
-        const DesignCollocation from(problem, given.layout.collocation);
+        const PhaseCollocation from(problem, given.layout.collocation);
         if (from.numVariables() == given.layout.variables && from.numConstraints() == given.layout.constraints)
-          mapped = mapMultipliers(from.multiplierPlaces(), given.values, nlp.multiplierPlaces());
+          mapped = mapMultipliers(from.multiplierPlaces(), given.values, phase.multiplierPlaces());
       } catch (const std::exception&) {  // no such layout here: the duals start as Ipopt's own
       }
       if (mapped) duals = &*mapped;
@@ -154,18 +186,8 @@ SolveReport solveOnce(const TrajectoryProblem& problem, const SolveOptions& opti
 
   const SolverResult result = IpoptSolver(options.ipopt).solve(nlp, options.stop, duals);
   r.start.moved = result.dual_start == DualStart::kMoved;
-  reportPoint(problem, nlp, result, layout, options, r);
+  reportPoint(problem, phase, taskShare(nlp, result, 0), layout, options, r);
   return r;
-}
-
-bool setsOption(const IpoptOptions& o, const std::string& name) {
-  return std::any_of(o.raw.begin(), o.raw.end(), [&](const auto& kv) { return kv.first == name; });
-}
-
-std::string numberText(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
 }
 
 }  // namespace
@@ -177,8 +199,7 @@ SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options)
     return r;
   }
   SolveOptions near = options;
-  if (options.warm_mu_init > 0.0 && !setsOption(options.ipopt, "mu_init"))
-    near.ipopt.raw.emplace_back("mu_init", numberText(options.warm_mu_init));
+  near.ipopt = fromNearbyOptimum(options.ipopt, options.warm_mu_init);
   SolveReport r = solveOnce(problem, near);
   r.start.warm = r.start.near_optimum = true;
   // Bad options fail the same way from any start, and a stop request is the caller's.

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "coopt/ipopt_solver.h"
-#include "coopt/shared_design_collocation.h"
+#include "coopt/design_collocation.h"
 #include "point_report.h"
 
 namespace coopt::study {
@@ -16,54 +16,8 @@ namespace {
 constexpr int kAmdOrdering = 0;
 
 // A start of this program's size and finite (its multipliers are used when they fit too).
-bool fitsProgram(const SharedStart* start, const SharedDesignCollocation& nlp) {
+bool fitsProgram(const SharedStart* start, const DesignCollocation& nlp) {
   return start && start->z.size() == nlp.numVariables() && start->z.allFinite();
-}
-
-// From a nearby optimum the barrier starts small (SolveOptions::warm_mu_init), unless the
-// options set mu_init themselves.
-IpoptOptions nearOptimum(IpoptOptions ipopt, double mu_init) {
-  const bool given = std::any_of(ipopt.raw.begin(), ipopt.raw.end(), [](const auto& kv) { return kv.first == "mu_init"; });
-  if (mu_init > 0.0 && !given) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", mu_init);
-    ipopt.raw.emplace_back("mu_init", text);
-  }
-  return ipopt;
-}
-
-// Where the solve starts (the guesses moved into their bounds) must be finite: a task whose
-// guess the dynamics cannot evaluate is the user's error, named.
-void checkStartIsFinite(SharedDesignCollocation& nlp) {
-  Eigen::VectorXd z0 = nlp.initialPoint(), lo(nlp.numVariables()), hi(nlp.numVariables());
-  nlp.variableBounds(lo, hi);
-  z0 = z0.cwiseMax(lo).cwiseMin(hi);
-  for (int k = 0; k < nlp.numTasks(); ++k) {
-    const Eigen::VectorXd zk = nlp.taskPoint(z0.data(), k);
-    Eigen::VectorXd g(nlp.task(k).numConstraints());
-    if (!zk.allFinite() || !nlp.task(k).constraints(zk.data(), g.data()))
-      throw std::invalid_argument("task '" + nlp.taskName(k) + "': the dynamics are not finite at the initial guess, first at " +
-                                  nlp.task(k).firstNonFinite(zk.data()));
-  }
-}
-
-// Task k's share of the shared solve: its point and its rows' and columns' multipliers.
-SolverResult taskShare(SharedDesignCollocation& nlp, const SolverResult& shared, int k) {
-  SolverResult r;
-  static_cast<SolverStats&>(r) = shared;
-  if (shared.z.size() != nlp.numVariables()) return r;
-  const DesignCollocation& task = nlp.task(k);
-  r.z = nlp.taskPoint(shared.z.data(), k);
-  r.objective = nlp.taskObjective(shared.z.data(), k);
-  r.constraint_multipliers = shared.constraint_multipliers.segment(nlp.firstTaskRow(k), task.numConstraints());
-  const std::vector<int>& columns = nlp.taskColumns(k);
-  r.lower_bound_multipliers.resize(columns.size());
-  r.upper_bound_multipliers.resize(columns.size());
-  for (size_t c = 0; c < columns.size(); ++c) {
-    r.lower_bound_multipliers(c) = shared.lower_bound_multipliers(columns[c]);
-    r.upper_bound_multipliers(c) = shared.upper_bound_multipliers(columns[c]);
-  }
-  return r;
 }
 
 // Link l through the re-simulation: psi(x_l,sim(T_l), x_{l+1}(0), p), outside its bounds.
@@ -96,12 +50,12 @@ bool MultiTaskReport::verified() const {
          std::all_of(chain.begin(), chain.end(), [](const ChainedReplay& c) { return c.passed(); });
 }
 
-MultiTaskReport solveTasks(const MultiTaskProblem& problem, const SolveOptions& options, const SharedStart* start) {
+MultiTaskReport solveTasks(const CoDesignProblem& problem, const SolveOptions& options, const SharedStart* start) {
   std::vector<CollocationOptions> collocation = tasksDefaults(problem);
   if (options.collocation) std::fill(collocation.begin(), collocation.end(), *options.collocation);
-  SharedDesignCollocation nlp(problem, collocation);
+  DesignCollocation nlp(problem, collocation);
   nlp.setThreads(options.threads);
-  checkStartIsFinite(nlp);
+  checkStartIsFinite(nlp, problem.name, false);
 
   // MUMPS's own choice for a shared-design KKT matrix is METIS, which ordered the same
   // matrix differently run to run: the worst case of bat_perch_robust took 71 to 86
@@ -115,7 +69,7 @@ MultiTaskReport solveTasks(const MultiTaskProblem& problem, const SolveOptions& 
   if (warm) {
     nlp.setInitialPoint(start->z);
     const bool duals = start->multipliers.fits(nlp.numVariables(), nlp.numConstraints());
-    result = IpoptSolver(nearOptimum(ipopt, options.warm_mu_init))
+    result = IpoptSolver(fromNearbyOptimum(ipopt, options.warm_mu_init))
                  .solve(nlp, options.stop, duals ? &start->multipliers : nullptr);
     r.start.warm = r.start.near_optimum = true;
     r.start.with_multipliers = duals;
@@ -136,7 +90,7 @@ MultiTaskReport solveTasks(const MultiTaskProblem& problem, const SolveOptions& 
   r.combination = problem.combination;
   r.solver = result;
   if (result.z.size() == nlp.numVariables()) {
-    r.params = result.z.head(nlp.numParams());
+    r.params = nlp.design(result.z.data());
     r.z = result.z;
     r.multipliers = {result.constraint_multipliers, result.lower_bound_multipliers, result.upper_bound_multipliers};
   }
@@ -182,7 +136,7 @@ TrajectoryProblem withFixedDesign(TrajectoryProblem problem, const Eigen::Vector
   return problem;
 }
 
-std::vector<SharingPrice> priceOfSharing(const MultiTaskProblem& problem, const MultiTaskReport& shared,
+std::vector<SharingPrice> priceOfSharing(const CoDesignProblem& problem, const MultiTaskReport& shared,
                                          const SolveOptions& options) {
   std::vector<SharingPrice> prices;
   for (size_t k = 0; k < problem.tasks.size(); ++k) {

@@ -6,7 +6,7 @@ namespace coopt::study {
 namespace {
 
 // The others' weighted objective from a shared solve's reports.
-double othersOf(const MultiTaskProblem& problem, const MultiTaskReport& r, size_t constrained) {
+double othersOf(const CoDesignProblem& problem, const MultiTaskReport& r, size_t constrained) {
   double sum = 0.0;
   for (size_t k = 0; k < r.tasks.size(); ++k)
     if (k != constrained) sum += problem.tasks[k].weight * r.tasks[k].report.solver.objective;
@@ -14,7 +14,7 @@ double othersOf(const MultiTaskProblem& problem, const MultiTaskReport& r, size_
 }
 
 // B solved alone at the design of `r` (its report there is then B's best at that design).
-void resolveAtDesign(const MultiTaskProblem& problem, size_t b, const SolveOptions& options, TaskFrontPoint& point) {
+void resolveAtDesign(const CoDesignProblem& problem, size_t b, const SolveOptions& options, TaskFrontPoint& point) {
   if (!point.report.params.size()) return;
   SolveReport alone = solve(withFixedDesign(problem.tasks[b].problem, point.report.params), options);
   point.report.tasks[b].report = std::move(alone);
@@ -23,7 +23,7 @@ void resolveAtDesign(const MultiTaskProblem& problem, size_t b, const SolveOptio
 
 }  // namespace
 
-TaskFront taskFront(const MultiTaskProblem& problem, const std::string& task, int points, const SolveOptions& options,
+TaskFront taskFront(const CoDesignProblem& problem, const std::string& task, int points, const SolveOptions& options,
                     bool continuation) {
   validate(problem);
   if (problem.phased()) throw std::invalid_argument("a front of one task against the others needs tasks, not phases");
@@ -34,7 +34,7 @@ TaskFront taskFront(const MultiTaskProblem& problem, const std::string& task, in
     if (problem.tasks[k].name == task) b = k;
   if (b == problem.tasks.size()) throw std::invalid_argument(problem.name + " has no task '" + task + "'");
 
-  MultiTaskProblem others = problem;
+  CoDesignProblem others = problem;
   others.combination = TaskCombination::kWeightedSum;
   others.tasks[b].weight = 0.0;
   TaskFront front{task, {}};
@@ -47,7 +47,7 @@ TaskFront taskFront(const MultiTaskProblem& problem, const std::string& task, in
   TaskFrontPoint last;
   last.epsilon = own.solver.objective;
   if (own.hasIterate()) {
-    MultiTaskProblem fixed = others;
+    CoDesignProblem fixed = others;
     for (Task& t : fixed.tasks) t.problem = withFixedDesign(t.problem, own.trajectory.p);
     last.report = solveTasks(fixed, options);
     resolveAtDesign(problem, b, options, last);
@@ -66,7 +66,7 @@ TaskFront taskFront(const MultiTaskProblem& problem, const std::string& task, in
   for (int i = 1; i + 1 < points; ++i) {
     TaskFrontPoint p;
     p.epsilon = hi + (lo - hi) * i / (points - 1.0);
-    MultiTaskProblem bounded = others;
+    CoDesignProblem bounded = others;
     bounded.tasks[b].objective_upper = p.epsilon;
     p.report = solveTasks(bounded, options, continuation && previous.z.size() ? &previous : nullptr);
     if (p.report.solver.converged() && p.report.z.size()) previous = {p.report.z, p.report.multipliers};

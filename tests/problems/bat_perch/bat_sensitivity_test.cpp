@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "bat_perch/bat_perch.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/ipopt_solver.h"
 #include "study/solve_with.h"
 
@@ -25,7 +25,7 @@ const ParameterSensitivity& find(const std::vector<ParameterSensitivity>& all, c
 
 // The optimal t_f of `problem`, warm-started from `start`.
 double resolve(const TrajectoryProblem& problem, const Trajectory& start) {
-  DesignCollocation nlp(problem);
+  PhaseCollocation nlp(problem);
   nlp.setInitialGuess(start);
   const SolverResult r = IpoptSolver(IpoptOptions{}).solve(nlp);
   EXPECT_EQ(r.status, SolverStatus::kSolveSucceeded) << r.message;

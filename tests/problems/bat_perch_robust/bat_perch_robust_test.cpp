@@ -76,7 +76,7 @@ TEST(BatPerchRobust, TheTasksBestDesignsDifferSoSharingHasAPrice) {
 // The shared design's sum is no worse than the sum at any task's own best masses, each task
 // re-solved with those masses fixed.
 TEST(BatPerchRobust, TheWeightedDesignBeatsEveryTasksOwnDesignOnTheSum) {
-  const MultiTaskProblem problem = bat_perch_robust::makeProblem();
+  const CoDesignProblem problem = bat_perch_robust::makeProblem();
   for (const auto& design : prices()) {
     double total = 0.0;
     for (const Task& task : problem.tasks) {

@@ -37,7 +37,7 @@ TEST(HopperJump, TheBestMotorAndItsApexAreTheClosedForms) {
 // is polynomial, which Hermite-Simpson integrates exactly, so the chain meets the collocation
 // to rounding; a flight collocated from a start 0.1 mm off the impact's fails it.
 TEST(HopperJump, TheFlightReplayedThroughTheImpactMeetsItsCollocation) {
-  const MultiTaskProblem problem = hopper_jump::makeProblem();
+  const CoDesignProblem problem = hopper_jump::makeProblem();
   const study::MultiTaskReport r = study::solveTasks(problem);
   ASSERT_TRUE(r.good()) << r.solver.message;
   ASSERT_EQ(r.chain.size(), 1u);
@@ -59,7 +59,7 @@ TEST(HopperJump, TheFlightReplayedThroughTheImpactMeetsItsCollocation) {
 // Fixed either side of the best, the motor jumps lower, each as its closed form says.
 TEST(HopperJump, AFixedMotorJumpsAsItsClosedFormSays) {
   for (double motor : {0.4, 0.8}) {
-    MultiTaskProblem fixed = hopper_jump::makeProblem();
+    CoDesignProblem fixed = hopper_jump::makeProblem();
     for (Task& phase : fixed.tasks) phase.problem = study::withFixedDesign(phase.problem, Eigen::VectorXd::Constant(1, motor));
     const study::MultiTaskReport r = study::solveTasks(fixed);
     ASSERT_TRUE(r.good()) << motor << " kg: " << r.solver.message;

@@ -31,7 +31,7 @@ struct IpoptOptions {
   int max_iterations = 3000;
   /// Hessian of the Lagrangian: "exact" (the NLP's own, Nlp::hessianValues; an NLP without
   /// one fails with kInvalidOption), "limited-memory" (Ipopt's L-BFGS), or "auto": exact
-  /// when the NLP has one (DesignCollocation does), else limited-memory.
+  /// when the NLP has one (PhaseCollocation does), else limited-memory.
   std::string hessian_approximation = "auto";
   /// "auto" (Nlp::scaleFactors, else gradient-based; fastest on the bat), "gradient-based" (Ipopt's own) or "off".
   std::string scaling = "auto";

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/trajectory_problem.h"
 
 namespace coopt::io {
@@ -19,11 +19,11 @@ std::string sizesLine(const TrajectoryProblem& problem);
 void describeProblem(std::ostream& out, const TrajectoryProblem& problem);
 
 /// "3 tasks, 3 design parameters".
-std::string sizesLine(const MultiTaskProblem& problem);
+std::string sizesLine(const CoDesignProblem& problem);
 
 /// The problem, its combination and the shared design (once); the first task in full
 /// (describeProblem, indented), each other task by what differs from it; the settings keys,
 /// `task.NAME.KEY` among them. The problem must be valid (coopt::validate).
-void describeTasks(std::ostream& out, const MultiTaskProblem& problem);
+void describeTasks(std::ostream& out, const CoDesignProblem& problem);
 
 }  // namespace coopt::io

@@ -5,7 +5,7 @@
 //  1. The file must be a solution of this problem: same name, same state, input and
 //     parameter names in the same order. A solution of another problem is refused, not
 //     reinterpreted.
-//  2. Its rows are nodes of whatever transcription and mesh wrote it; DesignCollocation's
+//  2. Its rows are nodes of whatever transcription and mesh wrote it; PhaseCollocation's
 //     setInitialGuess resamples them onto the new mesh.
 //  3. Its multipliers ("multipliers", with the layout they index) are read too; a file
 //     written before they were saved has none. Whether they fit is the solve's to decide

@@ -31,7 +31,7 @@ std::string tasksDocument(const std::vector<study::MultiTaskReport>& combination
 /// A task front (coopt/study/task_front.h) as CSV, a row per point: epsilon (empty: none), the
 /// constrained task's objective, the others' weighted sum, each task's objective, the design,
 /// converged and verified.
-std::string taskFrontTable(const MultiTaskProblem& problem, const study::TaskFront& front);
+std::string taskFrontTable(const CoDesignProblem& problem, const study::TaskFront& front);
 
 /// Writes `text` as DIR/solution.json if `good`, else as DIR/failed.json; throws
 /// std::runtime_error naming the path that failed.

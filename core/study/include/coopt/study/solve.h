@@ -7,7 +7,7 @@
 //   coopt::study::SolveReport r = coopt::study::solve(problem, options);
 //   if (r.good()) std::cout << r.solver.objective << "\n";
 //
-// It transcribes with DesignCollocation, checks that the dynamics are finite where the
+// It transcribes with PhaseCollocation, checks that the dynamics are finite where the
 // solve starts, solves with Ipopt, reports the sensitivities, re-simulates the optimal
 // inputs (coopt/open_loop_verification.h) and estimates the error per interval.
 //
@@ -57,7 +57,7 @@ struct SolveOptions {
   std::optional<CollocationOptions> collocation;
   /// Ipopt's settings.
   IpoptOptions ipopt;
-  /// Threads that evaluate the NLP's Jacobian and Hessian (DesignCollocation::setThreads;
+  /// Threads that evaluate the NLP's Jacobian and Hessian (PhaseCollocation::setThreads;
   /// 0 = the hardware's). The results are the same bits for any count.
   int threads = 0;
   /// The re-simulation's tolerances.

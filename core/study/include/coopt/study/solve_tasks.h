@@ -1,5 +1,5 @@
 // coopt/study/solve_tasks.h: one solve of several tasks sharing a design
-// (coopt/multi_task_problem.h), reported task by task, and the price of sharing:
+// (coopt/co_design_problem.h), reported task by task, and the price of sharing:
 //
 //   coopt::study::MultiTaskReport r = coopt::study::solveTasks(robust);
 //   for (const auto& t : r.tasks) std::cout << t.name << " " << t.report.solver.objective << "\n";
@@ -26,7 +26,7 @@
 
 #include <Eigen/Core>
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/study/solve.h"
 
 namespace coopt::study {
@@ -94,14 +94,14 @@ struct SharedStart {
 
 /// Solves the tasks together (see the file comment). Bad input throws std::invalid_argument
 /// naming the task; a solver failure is in r.solver.status, and the tasks' reports say where.
-MultiTaskReport solveTasks(const MultiTaskProblem& problem, const SolveOptions& options = {},
+MultiTaskReport solveTasks(const CoDesignProblem& problem, const SolveOptions& options = {},
                            const SharedStart* start = nullptr);
 
 /// The phases replayed in a chain (ChainedReplay; solveTasks fills MultiTaskReport::chain
 /// with it): one per phase after the first that follows a replayable one, none when the
 /// first phase's own replay is not finite. A phase without an iterate, or after one whose
 /// replay failed, gets an infinite deviation.
-std::vector<ChainedReplay> replayThroughLinks(const MultiTaskProblem& problem, const std::vector<TaskReport>& phases,
+std::vector<ChainedReplay> replayThroughLinks(const CoDesignProblem& problem, const std::vector<TaskReport>& phases,
                                               const Eigen::VectorXd& params, const VerificationOptions& options = {});
 
 /// What sharing the design costs one task.
@@ -115,7 +115,7 @@ struct SharingPrice {
 };
 
 /// Each task solved alone from its own guess (study::solve), against its share of `shared`.
-std::vector<SharingPrice> priceOfSharing(const MultiTaskProblem& problem, const MultiTaskReport& shared,
+std::vector<SharingPrice> priceOfSharing(const CoDesignProblem& problem, const MultiTaskReport& shared,
                                          const SolveOptions& options = {});
 
 /// The problem with its design fixed at `params` (bounds value:value): a task's objective at

@@ -1,5 +1,5 @@
 // coopt/study/task_front.h: the Pareto front of one task against the others, for tasks that
-// share a design (coopt/multi_task_problem.h), by the epsilon-constraint method:
+// share a design (coopt/co_design_problem.h), by the epsilon-constraint method:
 //
 //   coopt::study::TaskFront f = coopt::study::taskFront(sprint_cruise, "cruise", 5);
 //   for (const auto& p : f.points) std::cout << p.others << " " << p.constrained << "\n";
@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 #include "coopt/study/solve_tasks.h"
 
 namespace coopt::study {
@@ -43,7 +43,7 @@ struct TaskFront {
 
 /// `points` >= 2 points of B's front against the others (see the file comment). Throws
 /// std::invalid_argument for an unknown task, fewer than 2 points, a single task or phases.
-TaskFront taskFront(const MultiTaskProblem& problem, const std::string& task, int points,
+TaskFront taskFront(const CoDesignProblem& problem, const std::string& task, int points,
                     const SolveOptions& options = {}, bool continuation = true);
 
 }  // namespace coopt::study

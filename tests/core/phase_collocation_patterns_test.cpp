@@ -1,4 +1,4 @@
-// DesignCollocation's sparsity patterns (core/src/design_collocation_patterns.cpp) come from
+// PhaseCollocation's sparsity patterns (core/src/phase_collocation_patterns.cpp) come from
 // the plant's and costs' structure, not from values at a random point: a plant whose
 // branch is switched off wherever a point within the bounds would be drawn keeps the
 // entries that branch needs, and passes the derivative check where it is switched on.
@@ -17,7 +17,7 @@
 #include "coopt/autodiff_plant.h"
 #include "coopt/cost.h"
 #include "coopt/derivative_check.h"
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/trajectory.h"
 
 namespace coopt {
@@ -74,7 +74,7 @@ TrajectoryProblem railProblem(std::shared_ptr<const Plant> plant) {
 struct Point {
   Eigen::VectorXd z, lambda;
 };
-Point pointWith(DesignCollocation& nlp, double q_lo, double q_hi, double u_lo, double u_hi, unsigned seed) {
+Point pointWith(PhaseCollocation& nlp, double q_lo, double q_hi, double u_lo, double u_hi, unsigned seed) {
   std::mt19937 rng(seed);
   const auto in = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   Point pt{Eigen::VectorXd(nlp.numVariables()), Eigen::VectorXd(nlp.numConstraints())};
@@ -96,7 +96,7 @@ std::string worst(const DerivativeCheck& check) {
   return out;
 }
 
-TEST(DesignCollocationPatterns, BranchOnAStateFallsBackToDenseBlocks) {
+TEST(PhaseCollocationPatterns, BranchOnAStateFallsBackToDenseBlocks) {
   const AutoDiffPlant<SwitchedRail> plant;
   const DerivativePattern pattern = plant.dynamicsPattern();
   EXPECT_TRUE(pattern.jacobian.all());
@@ -104,8 +104,8 @@ TEST(DesignCollocationPatterns, BranchOnAStateFallsBackToDenseBlocks) {
 }
 
 // The branch sampling missed (q > 9.5) and the one it saw: both pass, Jacobian and Hessian.
-TEST(DesignCollocationPatterns, SwitchedPlantPassesTheDerivativeCheckInBothBranches) {
-  DesignCollocation nlp(railProblem(std::make_shared<AutoDiffPlant<SwitchedRail>>()));
+TEST(PhaseCollocationPatterns, SwitchedPlantPassesTheDerivativeCheckInBothBranches) {
+  PhaseCollocation nlp(railProblem(std::make_shared<AutoDiffPlant<SwitchedRail>>()));
   for (const auto& [q_lo, q_hi] : {std::pair{9.6, 9.9}, std::pair{1.0, 9.0}}) {
     const Point pt = pointWith(nlp, q_lo, q_hi, -1.0, 1.0, 3);
     const DerivativeCheck check = checkDerivatives(nlp, pt.z, 1.0, pt.lambda);
@@ -115,7 +115,7 @@ TEST(DesignCollocationPatterns, SwitchedPlantPassesTheDerivativeCheckInBothBranc
 }
 
 // max(q qd, u) on either side of its kink, with the sparse pattern the tracer proves.
-TEST(DesignCollocationPatterns, KinkIsTracedBothWays) {
+TEST(PhaseCollocationPatterns, KinkIsTracedBothWays) {
   const AutoDiffPlant<KinkedRail> plant;
   const DerivativePattern pattern = plant.dynamicsPattern();
   DerivativePattern::Mask jacobian(2, 3), hessian(3, 3);
@@ -124,8 +124,8 @@ TEST(DesignCollocationPatterns, KinkIsTracedBothWays) {
   EXPECT_TRUE((pattern.jacobian == jacobian).all()) << pattern.jacobian;
   EXPECT_TRUE((pattern.hessian == hessian).all()) << pattern.hessian;
 
-  DesignCollocation nlp(railProblem(std::make_shared<AutoDiffPlant<KinkedRail>>()));
-  DesignCollocation dense(railProblem(std::make_shared<AutoDiffPlant<SwitchedRail>>()));
+  PhaseCollocation nlp(railProblem(std::make_shared<AutoDiffPlant<KinkedRail>>()));
+  PhaseCollocation dense(railProblem(std::make_shared<AutoDiffPlant<SwitchedRail>>()));
   EXPECT_LT(nlp.hessianRows().size(), dense.hessianRows().size());
   // q qd >= 1 > u, and q qd <= 0.5 < u.
   for (const auto& [q, u] : {std::pair{std::pair{2.0, 3.0}, std::pair{-1.0, 0.9}},
@@ -138,10 +138,10 @@ TEST(DesignCollocationPatterns, KinkIsTracedBothWays) {
 
 // The bat at 81 knots (docs/performance.md): the structural patterns keep what sampling
 // kept, no more (its trunk position enters no second derivative).
-TEST(DesignCollocationPatterns, BatPatternSizes) {
+TEST(PhaseCollocationPatterns, BatPatternSizes) {
   CollocationOptions options = bat_perch::makeProblem().defaults;
   options.knots = 81;
-  const DesignCollocation nlp(bat_perch::makeProblem(), options);
+  const PhaseCollocation nlp(bat_perch::makeProblem(), options);
   EXPECT_EQ(nlp.jacobianRows().size(), 25927u);
   EXPECT_EQ(nlp.hessianRows().size(), 18924u);
 }
@@ -154,10 +154,10 @@ namespace {
 
 // Built WithoutHessian (for one Jacobian: the model constants' sensitivities), the NLP has
 // the same Jacobian pattern and values as the whole one, and says it has no Hessian.
-TEST(DesignCollocationPatterns, WithoutTheHessianTheJacobianIsTheSame) {
+TEST(PhaseCollocationPatterns, WithoutTheHessianTheJacobianIsTheSame) {
   const TrajectoryProblem problem = bat_perch::makeProblem();
-  DesignCollocation whole(problem, problem.defaults);
-  DesignCollocation jacobian_only(problem, problem.defaults, DesignCollocation::WithoutHessian{});
+  PhaseCollocation whole(problem, problem.defaults);
+  PhaseCollocation jacobian_only(problem, problem.defaults, PhaseCollocation::WithoutHessian{});
   EXPECT_TRUE(whole.hasHessian());
   EXPECT_FALSE(jacobian_only.hasHessian());
   EXPECT_TRUE(jacobian_only.hessianRows().empty());

@@ -1,11 +1,11 @@
-// DesignCollocation's rows and columns placed on its mesh (coopt/multiplier_places.h): what
+// PhaseCollocation's rows and columns placed on its mesh (coopt/multiplier_places.h): what
 // carries a solution's multipliers to another mesh.
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/multiplier_places.h"
 
 namespace coopt {
 
-MultiplierPlaces DesignCollocation::multiplierPlaces() const {
+MultiplierPlaces PhaseCollocation::multiplierPlaces() const {
   using Kind = MultiplierPlace::Kind;
   const int intervals = numIntervals();
   // Knot k at fraction m_k of the duration (the nominal mesh, also with free steps).

@@ -1,4 +1,4 @@
-// DesignCollocation::scaleFactors against the rule, computed here by hand for a small
+// PhaseCollocation::scaleFactors against the rule, computed here by hand for a small
 // problem whose quantities are badly matched to their SI units.
 #include <limits>
 #include <map>
@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "core/test_plants.h"
 
 namespace coopt {
@@ -33,7 +33,7 @@ struct Scales {
   Eigen::VectorXd variables, constraints;
 };
 
-Scales scalesOf(const DesignCollocation& nlp) {
+Scales scalesOf(const PhaseCollocation& nlp) {
   Scales s;
   s.variables.setZero(nlp.numVariables());
   s.constraints.setZero(nlp.numConstraints());
@@ -41,9 +41,9 @@ Scales scalesOf(const DesignCollocation& nlp) {
   return s;
 }
 
-TEST(DesignCollocationScaling, FollowsTheRuleOfBoundsAndGuess) {
+TEST(PhaseCollocationScaling, FollowsTheRuleOfBoundsAndGuess) {
   CollocationOptions options{5};  // 4 equal steps, hermite-simpson: one node per knot
-  DesignCollocation nlp(smallMove(), options);
+  PhaseCollocation nlp(smallMove(), options);
   const Scales s = scalesOf(nlp);
   // Typical magnitudes: q max(4 cm, 3 cm, 2 cm guess); v nothing known; u its bound; the mass
   // its upper bound (above the 20 g guess); the step max(10 s / 4, 0.1 s / 4, 1 s / 4).
@@ -64,10 +64,10 @@ TEST(DesignCollocationScaling, FollowsTheRuleOfBoundsAndGuess) {
   EXPECT_EQ(s.objective, 1.0);
 }
 
-TEST(DesignCollocationScaling, FreeStepsWithoutBoundsTakeTheGuessedStep) {
+TEST(PhaseCollocationScaling, FreeStepsWithoutBoundsTakeTheGuessedStep) {
   CollocationOptions options{5};
   options.time_steps = TimeSteps::kFree;  // steps in [0, 1e20]: no bound, so the guess's 1/4 s
-  DesignCollocation nlp(smallMove(), options);
+  PhaseCollocation nlp(smallMove(), options);
   const Scales s = scalesOf(nlp);
   EXPECT_TRUE((s.variables.tail(4).array() == 4.0).all()) << s.variables.tail(4).transpose();
   EXPECT_DOUBLE_EQ(s.constraints(0), 0.25 / 0.04);
@@ -76,13 +76,13 @@ TEST(DesignCollocationScaling, FreeStepsWithoutBoundsTakeTheGuessedStep) {
 
 // Each defect row, whatever the transcription and formulation, takes the scale of the state
 // it is the defect of (named by constraintLabel) times the typical step.
-TEST(DesignCollocationScaling, DefectRowsTakeTheirStatesScale) {
+TEST(PhaseCollocationScaling, DefectRowsTakeTheirStatesScale) {
   for (const Transcription t : {Transcription::kHermiteSimpson, Transcription::kLobatto4})
     for (const ParamFormulation f : {ParamFormulation::kShared, ParamFormulation::kAugmented}) {
       CollocationOptions options{5};
       options.transcription = t;
       options.formulation = f;
-      DesignCollocation nlp(smallMove(), options);
+      PhaseCollocation nlp(smallMove(), options);
       const Scales s = scalesOf(nlp);
       const std::vector<std::string> states = nlp.transcribedPlant().stateNames();
       std::map<std::string, double> state_scale;

@@ -1,4 +1,4 @@
-#include "coopt/multi_task_problem.h"
+#include "coopt/co_design_problem.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,11 +11,19 @@ std::string toString(TaskCombination combination) {
   return combination == TaskCombination::kWorstCase ? "worst-case" : "weighted";
 }
 
-const Box& designBounds(const MultiTaskProblem& problem) { return problem.tasks.front().problem.param_bounds; }
+CoDesignProblem onePhase(const TrajectoryProblem& problem) {
+  CoDesignProblem program;
+  program.name = problem.name;
+  program.description = problem.description;
+  program.tasks = {{problem.name, problem, 1.0}};
+  return program;
+}
+
+const Box& designBounds(const CoDesignProblem& problem) { return problem.tasks.front().problem.param_bounds; }
 
 namespace {
 
-void validateLinks(const MultiTaskProblem& problem, const std::string& who) {
+void validateLinks(const CoDesignProblem& problem, const std::string& who) {
   if (!problem.phased()) return;
   if (problem.links.size() + 1 != problem.tasks.size())
     throw std::invalid_argument(who + ": " + std::to_string(problem.links.size()) + " links for " +
@@ -42,11 +50,29 @@ void validateLinks(const MultiTaskProblem& problem, const std::string& who) {
   }
 }
 
+void validateConstraints(const CoDesignProblem& problem, const std::string& who) {
+  std::set<std::string> names;
+  for (const ProgramConstraint& c : problem.constraints) {
+    const std::string where = who + ", constraint '" + c.name + "': ";
+    if (c.name.empty()) throw std::invalid_argument(who + ": a program constraint has no name");
+    if (!names.insert(c.name).second) throw std::invalid_argument(where + "appears twice");
+    if (!c.function || c.function->arguments() != TermArguments::kDesign ||
+        c.function->numArguments() != static_cast<int>(c.variables.size()))
+      throw std::invalid_argument(where + "needs a function of " + std::to_string(c.variables.size()) +
+                                  " arguments, one per variable (makeProgramConstraint)");
+    const int outputs = c.function->numOutputs();
+    if (c.lower.size() != outputs || c.upper.size() != outputs || (c.lower.array() > c.upper.array()).any())
+      throw std::invalid_argument(where + "needs " + std::to_string(outputs) + " lower and upper bounds, lower <= upper");
+  }
+}
+
 }  // namespace
 
-void validate(const MultiTaskProblem& problem) {
+void validate(const CoDesignProblem& problem) {
   const std::string who = "multi-task problem '" + problem.name + "'";
   if (problem.tasks.empty()) throw std::invalid_argument(who + " has no task");
+  // A single problem's own messages are not wrapped: it is not a task of anything.
+  const bool single = problem.tasks.size() == 1 && problem.links.empty();
   std::set<std::string> names;
   for (const Task& task : problem.tasks) {
     if (task.name.empty()) throw std::invalid_argument(who + ": a task has no name");
@@ -59,6 +85,7 @@ void validate(const MultiTaskProblem& problem) {
     try {
       validate(task.problem);
     } catch (const std::invalid_argument& e) {
+      if (single) throw;
       throw std::invalid_argument(who + ", task '" + task.name + "': " + e.what());
     }
   }
@@ -81,6 +108,7 @@ void validate(const MultiTaskProblem& problem) {
                                   "' belongs to the design: give it to the first task only");
   }
   validateLinks(problem, who);
+  validateConstraints(problem, who);
 }
 
 }  // namespace coopt

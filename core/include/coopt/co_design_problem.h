@@ -1,9 +1,10 @@
-// coopt/multi_task_problem.h: one design for several tasks. Each task is a whole trajectory
-// problem (its own plant instance, bounds, boundary conditions, cost, guess, mesh); all of
-// them share the design parameters p, and one NLP (coopt/shared_design_collocation.h)
-// chooses p and every task's trajectory together:
+// coopt/co_design_problem.h: what coopt solves: a design p shared by one or more phases or
+// tasks. Each is a whole trajectory problem (its own plant instance, bounds, boundary
+// conditions, cost, guess, mesh); all of them share the design parameters p, and one NLP
+// (coopt/design_collocation.h) chooses p and every trajectory together. A single problem is
+// the one-phase case (onePhase), transcribed exactly as the phase alone:
 //
-//   coopt::MultiTaskProblem robust;
+//   coopt::CoDesignProblem robust;
 //   robust.name = "bat_perch_robust";
 //   robust.tasks = {{"thesis", bat_perch::makeProblem(), 1.0}, {"steep", steep, 1.0}};
 //   robust.combination = coopt::TaskCombination::kWorstCase;   // or kWeightedSum
@@ -29,6 +30,9 @@
 //     kStates may not exceed either phase's states.
 //  4. A task is a TrajectoryProblem as any other: solve it alone with study::solve to get
 //     its own best design (what study::priceOfSharing does).
+//  5. Constraints on variables of several phases at once (a phase's final state against p,
+//     the sum of two durations) are ProgramConstraints (coopt/program_constraint.h); a link
+//     is one too, transcribed through the same rows.
 #pragma once
 
 #include <memory>
@@ -37,6 +41,7 @@
 
 #include <Eigen/Core>
 
+#include "coopt/program_constraint.h"
 #include "coopt/term_function.h"
 #include "coopt/trajectory_problem.h"
 
@@ -74,25 +79,32 @@ PhaseLink makePhaseLink(const std::string& name, F psi, const std::string& descr
 /// "weighted" or "worst-case".
 std::string toString(TaskCombination combination);
 
-struct MultiTaskProblem {
+struct CoDesignProblem {
   std::string name;
   std::string description;
   std::vector<Task> tasks;  ///< or the phases, in time order, when linked
   TaskCombination combination = TaskCombination::kWeightedSum;
   /// Empty: independent tasks. Otherwise one per consecutive pair: the tasks are phases.
   std::vector<PhaseLink> links;
+  /// Constraints on any named variables of the program (coopt/program_constraint.h).
+  std::vector<ProgramConstraint> constraints;
   bool phased() const { return !links.empty(); }
 };
+
+/// The one-phase program of a single problem: one task of weight 1 named as the problem.
+CoDesignProblem onePhase(const TrajectoryProblem& problem);
 
 /// Throws std::invalid_argument naming the first inconsistency: no task, an empty or repeated
 /// name, a weight that is negative or not finite (or every weight 0), an objective bound that is NaN, an invalid task problem (named), tasks
 /// whose design parameters differ in number, name or bounds, a design constraint on a task
 /// after the first; for phases, a link count other than tasks - 1, a link that is no
 /// boundary function, reads t_f, has more states than a phase or the wrong bound sizes, or
-/// the worst case (phases make one trajectory: their objectives add).
-void validate(const MultiTaskProblem& problem);
+/// the worst case (phases make one trajectory: their objectives add); a program constraint
+/// without a name (or a repeated one), without a function of one argument per variable, or
+/// with the wrong bound sizes. A one-phase program's messages are the phase's own.
+void validate(const CoDesignProblem& problem);
 
 /// The design bounds every task has (those of the first).
-const Box& designBounds(const MultiTaskProblem& problem);
+const Box& designBounds(const CoDesignProblem& problem);
 
 }  // namespace coopt

@@ -1,16 +1,16 @@
-// DesignCollocation's proposed scale factors (Nlp::scaleFactors), apart from the
+// PhaseCollocation's proposed scale factors (Nlp::scaleFactors), apart from the
 // evaluations: the rule is here and nowhere else.
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "coopt/typical_magnitude.h"
 #include "term_rows.h"
 
 namespace coopt {
 
-bool DesignCollocation::scaleFactors(double& objective, Eigen::Ref<Eigen::VectorXd> variables,
+bool PhaseCollocation::scaleFactors(double& objective, Eigen::Ref<Eigen::VectorXd> variables,
                                      Eigen::Ref<Eigen::VectorXd> constraints) const {
   const Eigen::VectorXd z0 = initialPoint();
   Eigen::VectorXd lower(num_vars_), upper(num_vars_);
@@ -82,7 +82,7 @@ bool DesignCollocation::scaleFactors(double& objective, Eigen::Ref<Eigen::Vector
   return true;
 }
 
-Eigen::VectorXd DesignCollocation::typicalMagnitudes() const {
+Eigen::VectorXd PhaseCollocation::typicalMagnitudes() const {
   double objective = 1.0;
   Eigen::VectorXd variables(num_vars_), constraints(num_cons_);
   scaleFactors(objective, variables, constraints);

@@ -1,4 +1,4 @@
-// DesignCollocation's sparsity patterns: which entries of each interval's Jacobian and
+// PhaseCollocation's sparsity patterns: which entries of each interval's Jacobian and
 // Hessian blocks can be non-zero. Dense blocks are always right, but most plants leave many
 // entries structurally zero (the bat's trunk position enters no second derivative: 42 % of
 // the Hessian's entries, and 21 % of the Jacobian's), and every stored zero costs the linear
@@ -11,13 +11,13 @@
 #include <string>
 #include <unordered_map>
 
-#include "coopt/design_collocation.h"
+#include "coopt/phase_collocation.h"
 #include "generic_stand_ins.h"
 #include "term_rows.h"
 
 namespace coopt {
 
-void DesignCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep) {
+void PhaseCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& keep) {
   // Interval i's block has the columns [its nodes | p | its step], ascending in z, so its
   // lower triangle (r >= c) is also the lower triangle of the NLP's Hessian. Neighbours
   // share a knot, p and (with equal steps) the step: each shared pair is one entry.
@@ -78,13 +78,13 @@ void DesignCollocation::buildHessianPattern(const std::vector<Eigen::MatrixXd>& 
 // and the costs' pattern(), traced from their templated code: dependency_tracer.h), never
 // from values at a sample point, where a branch switched off would hide an entry. The
 // transcription's chain rule is composed by running it on stand-ins with those patterns and
-// generic values (generic_stand_ins.h says why that is exact): a DesignCollocation over the
+// generic values (generic_stand_ins.h says why that is exact): a PhaseCollocation over the
 // same problem with GenericPlant and generic costs, at two independent generic points with
 // generic multipliers, the union of the blocks' non-zeros kept. The stand-ins ignore the
 // bounds, so nothing here depends on where in them the solve will go.
 // What the stand-in's analysis found: the union of each interval block's non-zeros over the
 // two generic points, or dense (a transcription the stand-ins could not evaluate).
-struct DesignCollocation::StandInPatterns {
+struct PhaseCollocation::StandInPatterns {
   bool dense = false;
   std::vector<Eigen::MatrixXd> hessian;  // per interval, jacobianCols() square
   Eigen::MatrixXd jacobian;              // the stand-in's rows() x jacobianCols()
@@ -151,7 +151,7 @@ class KeyedCache {
 
 }  // namespace
 
-std::shared_ptr<const DesignCollocation::StandInPatterns> DesignCollocation::analyseStandIn() const {
+std::shared_ptr<const PhaseCollocation::StandInPatterns> PhaseCollocation::analyseStandIn() const {
   TrajectoryProblem generic = original_;
   // The terms' patterns are traced on their own (TermRows): the stand-in goes without them.
   generic.path_constraints.clear();
@@ -161,7 +161,7 @@ std::shared_ptr<const DesignCollocation::StandInPatterns> DesignCollocation::ana
   generic.plant = std::make_shared<detail::GenericPlant>(*original_.plant);
   if (original_.running_cost) generic.running_cost = std::make_shared<detail::GenericRunningCost>(*original_.running_cost);
   if (original_.final_cost) generic.final_cost = std::make_shared<detail::GenericFinalCost>(*original_.final_cost);
-  DesignCollocation stand_in(generic, options_, PatternsLater());
+  PhaseCollocation stand_in(generic, options_, PatternsLater());
   stand_in.buildHessianPattern({});  // dense: every block entry is evaluated
 
   auto out = std::make_shared<StandInPatterns>();
@@ -197,7 +197,7 @@ std::shared_ptr<const DesignCollocation::StandInPatterns> DesignCollocation::ana
   return out;
 }
 
-void DesignCollocation::derivePatterns() {
+void PhaseCollocation::derivePatterns() {
   const std::string key = standInKey(original_, options_, num_vars_, num_cons_);
   static KeyedCache<StandInPatterns> cache;  // thread-safe: it locks
   std::shared_ptr<const StandInPatterns> found = cache.find(key);
