@@ -5,7 +5,7 @@
 #include <string>
 
 #include "coopt/io/tasks_file.h"
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/solve.h"
 #include "exit_code.h"
 #include "plot_runner.h"
 #include "task_files.h"
@@ -14,7 +14,7 @@ namespace coopt {
 
 int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const std::string& directory,
               bool plot, std::ostream& out) {
-  const study::MultiTaskReport r = study::solveTasks(problem, options);
+  const study::ProgramReport r = study::solve(problem, options);
   const TrajectoryProblem& first = problem.tasks.front().problem;
   char line[256];
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " phases, "

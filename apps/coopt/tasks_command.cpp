@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "coopt/io/tasks_file.h"
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/price_of_sharing.h"
+#include "coopt/study/solve.h"
 #include "exit_code.h"
 #include "phases_command.h"
 #include "task_files.h"
@@ -55,11 +56,11 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " tasks sharing "
       << first.plant->numParams() << " design parameters)\n";
   int code = kSolved;
-  study::MultiTaskReport reports[2];
+  study::ProgramReport reports[2];
   for (int c = 0; c < 2; ++c) {
     problem.combination = c == 0 ? TaskCombination::kWeightedSum : TaskCombination::kWorstCase;
-    study::MultiTaskReport& r = reports[c];
-    r = study::solveTasks(problem, options);
+    study::ProgramReport& r = reports[c];
+    r = study::solve(problem, options);
     out << toString(problem.combination) << (c == 0 ? "      " : "    ") << r.solver.message << ", "
         << r.solver.iterations << " iterations in " << r.solver.wall_time << " s\n";
     if (r.params.size()) out << "  design      " << design(first, r.params) << "\n";

@@ -14,9 +14,11 @@ coopt_add_library(coopt_study study SOURCES
   src/pareto_front.cpp
   src/pareto_measure.cpp
   src/phase_chain.cpp
+  src/point_report.cpp
+  src/price_of_sharing.cpp
   src/problem_edit.cpp
+  src/program_report.cpp
   src/solve.cpp
-  src/solve_tasks.cpp
   src/solve_report.cpp
   src/study_point.cpp
   src/sweep.cpp

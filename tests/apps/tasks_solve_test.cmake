@@ -1,7 +1,7 @@
 # The command line's solve of bat_perch_robust (20 s, twice): a task's own start and knots
 # reach its solution files, the whole solve's solution.json has them too, and a second run
 # writes the same bits (with MUMPS's METIS ordering the worst case took 110 iterations in one
-# run and 69 in the next; solveTasks orders by AMD). Labelled resolves:
+# run and 69 in the next; a program of several tasks is ordered by AMD). Labelled resolves:
 # the sanitizer suite solves the same tasks in BatPerchRobust.BothCombinations*.
 # Run by ctest as: cmake -DCOOPT=<binary> -DWORK=<dir> -P tasks_solve_test.cmake
 file(REMOVE_RECURSE ${WORK})

@@ -14,7 +14,7 @@
 
 #include "coopt/derivative_check.h"
 #include "coopt/ipopt_solver.h"
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/solve.h"
 #include "mass_rail/mass_rail.h"
 #include "problems/every_problem.h"
 
@@ -200,13 +200,13 @@ TEST(DesignCollocation, CartsSharingTheirMassMeetTheClosedForm) {
   const int knots = mass_rail::makeProblem().defaults.knots;
   const double t_short = rampTime(1.0, mass_rail::kMassLo, knots), t_long = rampTime(1.5, mass_rail::kMassLo, knots);
   // Each t* grows with m, so every combination wants the lightest cart.
-  const study::MultiTaskReport weighted = study::solveTasks(rails(TaskCombination::kWeightedSum));
+  const study::ProgramReport weighted = study::solve(rails(TaskCombination::kWeightedSum));
   ASSERT_TRUE(weighted.good()) << weighted.solver.message;
   EXPECT_NEAR(weighted.params(0), mass_rail::kMassLo, 1e-7);
   EXPECT_NEAR(weighted.tasks[0].report.solver.objective, t_short, 1e-6);
   EXPECT_NEAR(weighted.tasks[1].report.solver.objective, t_long, 1e-6);
   EXPECT_NEAR(weighted.solver.objective, t_short + 2.0 * t_long, 3e-6);
-  const study::MultiTaskReport worst = study::solveTasks(rails(TaskCombination::kWorstCase));
+  const study::ProgramReport worst = study::solve(rails(TaskCombination::kWorstCase));
   ASSERT_TRUE(worst.good()) << worst.solver.message;
   EXPECT_NEAR(worst.params(0), mass_rail::kMassLo, 1e-7);
   EXPECT_NEAR(worst.solver.objective, 2.0 * t_long, 3e-6);  // max(w_k t_k) = 2 t_long
@@ -218,7 +218,7 @@ TEST(DesignCollocation, OneTaskIsTheSameOptimumAsSolvingItAlone) {
   CoDesignProblem one;
   one.name = "one";
   one.tasks = {{"rail", rail(1.0), 1.0}};
-  const study::MultiTaskReport shared = study::solveTasks(one);
+  const study::ProgramReport shared = study::solve(one);
   const study::SolveReport alone = study::solve(rail(1.0));
   ASSERT_TRUE(shared.good() && alone.good());
   EXPECT_NEAR(shared.solver.objective, alone.solver.objective, 1e-9 * alone.solver.objective);

@@ -12,7 +12,7 @@ namespace coopt {
 namespace {
 
 TEST(TasksFile, APhasedSolveIsOneDocumentWithASectionPerPhaseInTimeOrder) {
-  const study::MultiTaskReport r = study::solveTasks(hopper_jump::makeProblem());
+  const study::ProgramReport r = study::solve(hopper_jump::makeProblem());
   ASSERT_TRUE(r.good());
   const nlohmann::json doc = nlohmann::json::parse(io::phasesDocument(r));
   EXPECT_EQ(doc["kind"], "phases");

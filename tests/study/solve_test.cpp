@@ -215,3 +215,39 @@ TEST(WarmStart, AFailedWarmStartWithMultipliersFallsBackAndSaysSo) {
 
 }  // namespace
 }  // namespace coopt::study
+
+namespace coopt::study {
+namespace {
+
+// One solve path: a single problem's report is its one-phase program's only report, to the
+// bit, and a program of several phases refuses one trajectory as its warm start by name.
+TEST(OneSolvePath, ASingleProblemIsReportedAsItsOnePhaseProgram) {
+  const TrajectoryProblem rail = mass_rail::makeProblem();
+  const SolveReport alone = solve(rail);
+  const ProgramReport program = solve(onePhase(rail));
+  ASSERT_EQ(program.tasks.size(), 1u);
+  const SolveReport& phase = program.tasks[0].report;
+  ASSERT_TRUE(alone.good() && program.good());
+  EXPECT_EQ(phase.solver.iterations, alone.solver.iterations);
+  EXPECT_EQ(phase.solver.objective, alone.solver.objective);
+  EXPECT_EQ(program.solver.objective, alone.solver.objective);
+  EXPECT_EQ(phase.trajectory.x, alone.trajectory.x);
+  EXPECT_EQ(program.params, alone.trajectory.p);
+}
+
+TEST(OneSolvePath, APhasedProgramRefusesOneTrajectoryAsItsWarmStart) {
+  CoDesignProblem two = onePhase(mass_rail::makeProblem());
+  two.tasks.push_back({"again", mass_rail::makeProblem(), 1.0});
+  SolveOptions options;
+  options.warm_start = mass_rail::makeProblem().initial_guess(21);
+  try {
+    solve(two, options);
+    FAIL() << "accepted one trajectory for two tasks";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a warm start of one trajectory for a program of 2 tasks"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace coopt::study

@@ -59,8 +59,8 @@ TEST(TaskFront, EachPointStartsFromTheOneBeforeAndLandsWhereTheGuessesDo) {
   ASSERT_EQ(warm.points.size(), cold.points.size());
   int warm_iterations = 0, cold_iterations = 0;
   for (size_t i = 0; i < warm.points.size(); ++i) {
-    const study::MultiTaskReport& w = warm.points[i].report;
-    const study::MultiTaskReport& c = cold.points[i].report;
+    const study::ProgramReport& w = warm.points[i].report;
+    const study::ProgramReport& c = cold.points[i].report;
     ASSERT_TRUE(w.good() && c.good()) << "point " << i;
     EXPECT_NEAR(w.params(0), c.params(0), 1e-6) << "point " << i;
     EXPECT_NEAR(warm.points[i].others, cold.points[i].others, 1e-7) << "point " << i;
@@ -81,16 +81,16 @@ TEST(TaskFront, EachPointStartsFromTheOneBeforeAndLandsWhereTheGuessesDo) {
 TEST(TaskFront, ASharedSolveFromItsOwnOptimumStaysThere) {
   CoDesignProblem bounded = makeProblem();
   bounded.tasks[1].objective_upper = 1.0;
-  const study::MultiTaskReport first = study::solveTasks(bounded);
+  const study::ProgramReport first = study::solve(bounded);
   ASSERT_TRUE(first.good());
-  const study::SharedStart own{first.z, first.multipliers};
-  const study::MultiTaskReport again = study::solveTasks(bounded, {}, &own);
+  const study::ProgramStart own{first.z, first.multipliers};
+  const study::ProgramReport again = study::solve(bounded, {}, &own);
   ASSERT_TRUE(again.good());
   EXPECT_TRUE(again.start.warm && again.start.with_multipliers && !again.start.fell_back);
   EXPECT_LE(again.solver.iterations, 2);
   EXPECT_NEAR(again.solver.objective, first.solver.objective, 1e-9 * std::abs(first.solver.objective));
-  const study::SharedStart short_start{first.z.head(3), first.multipliers};
-  const study::MultiTaskReport cold = study::solveTasks(bounded, {}, &short_start);
+  const study::ProgramStart short_start{first.z.head(3), first.multipliers};
+  const study::ProgramReport cold = study::solve(bounded, {}, &short_start);
   EXPECT_FALSE(cold.start.warm);
   EXPECT_EQ(cold.solver.iterations, first.solver.iterations);
 }

@@ -12,10 +12,10 @@
 
 namespace coopt::python {
 
-NativeTasks::NativeTasks(CoDesignProblem problem, study::SolveOptions options, study::MultiTaskReport report)
+NativeTasks::NativeTasks(CoDesignProblem problem, study::SolveOptions options, study::ProgramReport report)
     : problem_(std::move(problem)),
       options_(std::move(options)),
-      report_(std::make_shared<const study::MultiTaskReport>(std::move(report))) {
+      report_(std::make_shared<const study::ProgramReport>(std::move(report))) {
   // Aliasing pointers: each task's result keeps the whole report alive.
   for (const study::TaskReport& t : report_->tasks)
     results_.push_back(std::make_shared<NativeResult>(std::shared_ptr<const study::SolveReport>(report_, &t.report)));
@@ -53,13 +53,13 @@ std::pair<CoDesignProblem, study::SolveOptions> prepared(const io::SolveRequest&
 
 }  // namespace
 
-std::shared_ptr<NativeTasks> solveTasks(const io::SolveRequest& request, const std::string& combination,
+std::shared_ptr<NativeTasks> solve(const io::SolveRequest& request, const std::string& combination,
                                         const StopToken& stop) {
   auto [problem, options] = prepared(request, stop);
   if (combination == "weighted") problem.combination = TaskCombination::kWeightedSum;
   else if (combination == "worst-case") problem.combination = TaskCombination::kWorstCase;
   else throw std::invalid_argument("combination '" + combination + "': expected weighted or worst-case");
-  study::MultiTaskReport report = study::solveTasks(problem, options);
+  study::ProgramReport report = study::solve(problem, options);
   if (report.solver.status == SolverStatus::kInvalidOption) throw std::invalid_argument(report.solver.message);
   return std::make_shared<NativeTasks>(std::move(problem), std::move(options), std::move(report));
 }

@@ -12,7 +12,7 @@
 
 #include "coopt/io/solve_request.h"
 #include "coopt/co_design_problem.h"
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/solve.h"
 #include "native_result.h"
 
 namespace coopt::python {
@@ -21,9 +21,9 @@ namespace coopt::python {
 /// solves each task alone with the same edits.
 class NativeTasks {
  public:
-  NativeTasks(CoDesignProblem problem, study::SolveOptions options, study::MultiTaskReport report);
+  NativeTasks(CoDesignProblem problem, study::SolveOptions options, study::ProgramReport report);
 
-  const study::MultiTaskReport& report() const { return *report_; }
+  const study::ProgramReport& report() const { return *report_; }
   const CoDesignProblem& problem() const { return problem_; }
   const study::SolveOptions& options() const { return options_; }
   /// The tasks' results, in the report's order; they share the report (no copies).
@@ -33,14 +33,14 @@ class NativeTasks {
  private:
   CoDesignProblem problem_;
   study::SolveOptions options_;
-  std::shared_ptr<const study::MultiTaskReport> report_;
+  std::shared_ptr<const study::ProgramReport> report_;
   std::vector<std::shared_ptr<NativeResult>> results_;
 };
 
 /// The problem `request.problem` (a multi-task entry) with `request.set` applied, solved
 /// with `combination` ("weighted" or "worst-case"). Only the settings, threads and Ipopt's
 /// options of the request are read. Bad input throws std::invalid_argument.
-std::shared_ptr<NativeTasks> solveTasks(const io::SolveRequest& request, const std::string& combination,
+std::shared_ptr<NativeTasks> solve(const io::SolveRequest& request, const std::string& combination,
                                         const StopToken& stop);
 
 /// One point of a front of tasks (coopt/study/task_front.h): J_B's bound, J_B, the others'

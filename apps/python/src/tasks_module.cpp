@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "coopt/io/problem_description.h"
+#include "coopt/study/price_of_sharing.h"
 #include "interruptible.h"
 #include "problems.h"
 #include "tasks.h"
@@ -71,7 +72,7 @@ void bindTasks(py::module_& m) {
       [](const io::SolveRequest& request, const std::string& combination) {
         const StopToken stop = StopToken::create();
         return runInterruptibly(
-            stop, [&] { return solveTasks(request, combination, stop); },
+            stop, [&] { return solve(request, combination, stop); },
             [](const std::shared_ptr<NativeTasks>& result, py::error_already_set& e) {
               py::setattr(e.value(), "result", py::cast(result));
             });

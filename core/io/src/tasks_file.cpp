@@ -13,7 +13,7 @@ namespace {
 using nlohmann::json;
 
 // The shared design by name (SI), from the first task's parameter names.
-json designOf(const study::MultiTaskReport& r) {
+json designOf(const study::ProgramReport& r) {
   json design = json::object();
   if (r.tasks.empty() || !r.params.size()) return design;
   const std::vector<std::string>& names = r.tasks.front().report.problem.param_names;
@@ -23,7 +23,7 @@ json designOf(const study::MultiTaskReport& r) {
 }
 
 // What the shared solve says, and each task's own document as its section.
-json solveOf(const study::MultiTaskReport& r, const char* section) {
+json solveOf(const study::ProgramReport& r, const char* section) {
   json out{{"status", r.solver.message}, {"converged", r.solver.converged()}, {"verified", r.verified()},
            {"iterations", r.solver.iterations}, {"objective", r.solver.objective}, {"design", designOf(r)}};
   json tasks = json::array();  // in the problem's order (a phase's is time order)
@@ -40,7 +40,7 @@ json solveOf(const study::MultiTaskReport& r, const char* section) {
 
 }  // namespace
 
-std::string phasesDocument(const study::MultiTaskReport& report) {
+std::string phasesDocument(const study::ProgramReport& report) {
   json doc = solveOf(report, "phases");
   doc["problem"] = report.name;
   doc["kind"] = "phases";
@@ -56,11 +56,11 @@ std::string phasesDocument(const study::MultiTaskReport& report) {
   return doc.dump(1) + "\n";
 }
 
-std::string tasksDocument(const std::vector<study::MultiTaskReport>& combinations,
+std::string tasksDocument(const std::vector<study::ProgramReport>& combinations,
                           const std::vector<study::SharingPrice>& prices) {
   json doc{{"problem", combinations.empty() ? "" : combinations.front().name}, {"kind", "tasks"}};
   json solves = json::object();
-  for (const study::MultiTaskReport& r : combinations) solves[toString(r.combination)] = solveOf(r, "tasks");
+  for (const study::ProgramReport& r : combinations) solves[toString(r.combination)] = solveOf(r, "tasks");
   doc["combinations"] = std::move(solves);
   json price = json::object();
   for (const study::SharingPrice& p : prices) {

@@ -1,6 +1,6 @@
 // The phases replayed in a chain: each later phase starts where the earlier one's replay
 // ended, carried through the link (study::ChainedReplay).
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/phase_chain.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-// point_report.h (internal to coopt::study): what study::solve and study::solveTasks share
-// about a co-design program (coopt/design_collocation.h): where it starts, the barrier from
-// a nearby optimum, and the report of each phase from its share of the point and multipliers.
+// point_report.h (internal to coopt::study): what study::solve needs of a co-design program
+// (coopt/design_collocation.h) beside the solve itself: where it starts, the barrier from a
+// nearby optimum, and the report of each phase from its share of the point and multipliers.
 #pragma once
 
 #include <string>

@@ -2,11 +2,13 @@
 
 #include <stdexcept>
 
+#include "coopt/study/price_of_sharing.h"
+
 namespace coopt::study {
 namespace {
 
 // The others' weighted objective from a shared solve's reports.
-double othersOf(const CoDesignProblem& problem, const MultiTaskReport& r, size_t constrained) {
+double othersOf(const CoDesignProblem& problem, const ProgramReport& r, size_t constrained) {
   double sum = 0.0;
   for (size_t k = 0; k < r.tasks.size(); ++k)
     if (k != constrained) sum += problem.tasks[k].weight * r.tasks[k].report.solver.objective;
@@ -40,7 +42,7 @@ TaskFront taskFront(const CoDesignProblem& problem, const std::string& task, int
   TaskFront front{task, {}};
   // The first end: the others' best, B free.
   TaskFrontPoint first;
-  first.report = solveTasks(others, options);
+  first.report = solve(others, options);
   resolveAtDesign(problem, b, options, first);
   // The last end: B's own best design, the others at it.
   const SolveReport own = solve(problem.tasks[b].problem, options);
@@ -49,7 +51,7 @@ TaskFront taskFront(const CoDesignProblem& problem, const std::string& task, int
   if (own.hasIterate()) {
     CoDesignProblem fixed = others;
     for (Task& t : fixed.tasks) t.problem = withFixedDesign(t.problem, own.trajectory.p);
-    last.report = solveTasks(fixed, options);
+    last.report = solve(fixed, options);
     resolveAtDesign(problem, b, options, last);
   }
   const double hi = first.report.tasks[b].report.solver.objective, lo = own.solver.objective;
@@ -61,14 +63,14 @@ TaskFront taskFront(const CoDesignProblem& problem, const std::string& task, int
   // others, 5 points) found slow local optima between the ends: the others at 0.576 s where
   // the end with the smaller eps has 0.515 s; from the first end they run 0.5107, 0.5114,
   // 0.5123 s, in order.
-  SharedStart previous;
+  ProgramStart previous;
   if (continuation) previous.z = first_z;
   for (int i = 1; i + 1 < points; ++i) {
     TaskFrontPoint p;
     p.epsilon = hi + (lo - hi) * i / (points - 1.0);
     CoDesignProblem bounded = others;
     bounded.tasks[b].objective_upper = p.epsilon;
-    p.report = solveTasks(bounded, options, continuation && previous.z.size() ? &previous : nullptr);
+    p.report = solve(bounded, options, continuation && previous.z.size() ? &previous : nullptr);
     if (p.report.solver.converged() && p.report.z.size()) previous = {p.report.z, p.report.multipliers};
     front.points.push_back(std::move(p));
   }

@@ -10,7 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/price_of_sharing.h"
+#include "coopt/study/solve.h"
 
 namespace coopt {
 namespace {
@@ -19,12 +20,12 @@ namespace {
 constexpr double kTolerance = 1e-6;
 
 // Each solve once per process (ctest runs each test in its own).
-const study::MultiTaskReport& weighted() {
-  static const study::MultiTaskReport r = study::solveTasks(bat_perch_robust::makeProblem(TaskCombination::kWeightedSum));
+const study::ProgramReport& weighted() {
+  static const study::ProgramReport r = study::solve(bat_perch_robust::makeProblem(TaskCombination::kWeightedSum));
   return r;
 }
-const study::MultiTaskReport& worstCase() {
-  static const study::MultiTaskReport r = study::solveTasks(bat_perch_robust::makeProblem(TaskCombination::kWorstCase));
+const study::ProgramReport& worstCase() {
+  static const study::ProgramReport r = study::solve(bat_perch_robust::makeProblem(TaskCombination::kWorstCase));
   return r;
 }
 const std::vector<study::SharingPrice>& prices() {
@@ -32,19 +33,19 @@ const std::vector<study::SharingPrice>& prices() {
   return p;
 }
 
-double sum(const study::MultiTaskReport& r) {
+double sum(const study::ProgramReport& r) {
   double s = 0.0;
   for (const auto& t : r.tasks) s += t.report.solver.objective;
   return s;
 }
-double worst(const study::MultiTaskReport& r) {
+double worst(const study::ProgramReport& r) {
   double w = -std::numeric_limits<double>::infinity();
   for (const auto& t : r.tasks) w = std::max(w, t.report.solver.objective);
   return w;
 }
 
 TEST(BatPerchRobust, BothCombinationsConvergeAndEveryTaskVerifies) {
-  for (const study::MultiTaskReport* r : {&weighted(), &worstCase()}) {
+  for (const study::ProgramReport* r : {&weighted(), &worstCase()}) {
     ASSERT_TRUE(r->solver.converged()) << r->solver.message;
     ASSERT_EQ(r->tasks.size(), 3u);
     for (const auto& t : r->tasks) {

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/price_of_sharing.h"
+#include "coopt/study/phase_chain.h"
+#include "coopt/study/solve.h"
 #include "hopper_jump/hopper_jump_plant.h"
 
 namespace coopt {
@@ -15,7 +17,7 @@ namespace {
 constexpr double kApexTolerance = 1e-7, kForceTolerance = 1e-3;
 
 TEST(HopperJump, TheBestMotorAndItsApexAreTheClosedForms) {
-  const study::MultiTaskReport r = study::solveTasks(hopper_jump::makeProblem());
+  const study::ProgramReport r = study::solve(hopper_jump::makeProblem());
   ASSERT_TRUE(r.good()) << r.solver.message;
   ASSERT_EQ(r.tasks.size(), 2u);
   ASSERT_EQ(r.links.size(), 1u);
@@ -38,7 +40,7 @@ TEST(HopperJump, TheBestMotorAndItsApexAreTheClosedForms) {
 // to rounding; a flight collocated from a start 0.1 mm off the impact's fails it.
 TEST(HopperJump, TheFlightReplayedThroughTheImpactMeetsItsCollocation) {
   const CoDesignProblem problem = hopper_jump::makeProblem();
-  const study::MultiTaskReport r = study::solveTasks(problem);
+  const study::ProgramReport r = study::solve(problem);
   ASSERT_TRUE(r.good()) << r.solver.message;
   ASSERT_EQ(r.chain.size(), 1u);
   EXPECT_EQ(r.chain[0].phase, "flight");
@@ -61,7 +63,7 @@ TEST(HopperJump, AFixedMotorJumpsAsItsClosedFormSays) {
   for (double motor : {0.4, 0.8}) {
     CoDesignProblem fixed = hopper_jump::makeProblem();
     for (Task& phase : fixed.tasks) phase.problem = study::withFixedDesign(phase.problem, Eigen::VectorXd::Constant(1, motor));
-    const study::MultiTaskReport r = study::solveTasks(fixed);
+    const study::ProgramReport r = study::solve(fixed);
     ASSERT_TRUE(r.good()) << motor << " kg: " << r.solver.message;
     EXPECT_NEAR(-r.solver.objective, hopper_jump::apexHeight(motor), kApexTolerance) << motor << " kg";
     EXPECT_LT(-r.solver.objective, hopper_jump::apexHeight(hopper_jump::bestMotorMass()));

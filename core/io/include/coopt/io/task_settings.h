@@ -12,7 +12,7 @@
 //   coopt::io::applyTaskSettings({{"task.steep.knots", "101"}}, robust, options);
 //
 // A task's collocation edits (knots, transcription, ...) become its problem's `defaults`:
-// study::solveTasks and study::priceOfSharing read each task's there (options.collocation
+// study::solve and study::priceOfSharing read each task's there (options.collocation
 // left unset), and `coopt describe` shows them.
 #pragma once
 

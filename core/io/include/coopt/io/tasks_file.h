@@ -16,16 +16,17 @@
 #include <string>
 #include <vector>
 
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/price_of_sharing.h"
+#include "coopt/study/solve.h"
 #include "coopt/study/task_front.h"
 
 namespace coopt::io {
 
 /// The phases' document (report of a phased problem).
-std::string phasesDocument(const study::MultiTaskReport& report);
+std::string phasesDocument(const study::ProgramReport& report);
 
 /// The tasks' document: each combination solved, and the price of sharing against the first.
-std::string tasksDocument(const std::vector<study::MultiTaskReport>& combinations,
+std::string tasksDocument(const std::vector<study::ProgramReport>& combinations,
                           const std::vector<study::SharingPrice>& prices);
 
 /// A task front (coopt/study/task_front.h) as CSV, a row per point: epsilon (empty: none), the

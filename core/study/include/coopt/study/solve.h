@@ -6,10 +6,13 @@
 //   options.collocation.knots = 41;
 //   coopt::study::SolveReport r = coopt::study::solve(problem, options);
 //   if (r.good()) std::cout << r.solver.objective << "\n";
+//   coopt::study::ProgramReport h = coopt::study::solve(hopper_jump::makeProblem());  // phases
 //
-// It transcribes with PhaseCollocation, checks that the dynamics are finite where the
-// solve starts, solves with Ipopt, reports the sensitivities, re-simulates the optimal
-// inputs (coopt/open_loop_verification.h) and estimates the error per interval.
+// Every solve is of a co-design program (coopt/co_design_problem.h), transcribed by
+// DesignCollocation; a single problem is its one-phase program, and its report is that
+// phase's. It checks that the dynamics are finite where the solve starts, solves with Ipopt,
+// reports the sensitivities, re-simulates the optimal inputs (coopt/open_loop_verification.h,
+// through the links for phases) and estimates the error per interval.
 //
 // Pitfalls:
 //  1. Bad input (a malformed problem, bad options, a guess the dynamics cannot evaluate)
@@ -21,7 +24,11 @@
 //     caller requests it: r.solver.status is kInterrupted and r keeps the last iterate, as
 //     for any failure. The caller owns signals; this library installs no handler.
 //  4. It writes nothing and prints nothing; coopt/io/solution_files.h writes the report.
-//  5. A warm start from an earlier optimum should say so (WarmStartKind::kNearbyOptimum);
+//  5. A program of several phases or tasks orders MUMPS's factorisation by AMD
+//     (IpoptOptions::mumps_pivot_order = 0; a raw mumps_pivot_order still wins): MUMPS's own
+//     choice there, METIS, ordered the same KKT matrix differently run to run. A single
+//     problem keeps MUMPS's own choice (docs/tasks-and-phases.md).
+//  6. A warm start from an earlier optimum should say so (WarmStartKind::kNearbyOptimum);
 //     left a guess, Ipopt treats it as one. Its multipliers (warm_multipliers) are used on
 //     the same layout (coopt/study/multipliers.h) and carried to another mesh of the same
 //     transcription (coopt/multiplier_places.h); another transcription's are left out.
@@ -29,11 +36,13 @@
 
 #include <optional>
 
+#include "coopt/co_design_problem.h"
 #include "coopt/collocation_options.h"
 #include "coopt/derivative_check.h"
 #include "coopt/ipopt_options.h"
 #include "coopt/open_loop_verification.h"
 #include "coopt/stop_token.h"
+#include "coopt/study/program_report.h"
 #include "coopt/study/solve_report.h"
 #include "coopt/trajectory.h"
 #include "coopt/trajectory_problem.h"
@@ -53,7 +62,7 @@ namespace coopt::study {
 enum class WarmStartKind { kGuess, kNearbyOptimum };
 
 struct SolveOptions {
-  /// How to transcribe; a field left at its default takes the problem's (see resolved()).
+  /// How to transcribe; unset, each phase takes its problem's defaults; set, every phase takes it.
   std::optional<CollocationOptions> collocation;
   /// Ipopt's settings.
   IpoptOptions ipopt;
@@ -62,7 +71,8 @@ struct SolveOptions {
   int threads = 0;
   /// The re-simulation's tolerances.
   VerificationOptions verification;
-  /// Start here (resampled onto the mesh) instead of the problem's guess.
+  /// Start here (resampled onto the mesh) instead of the problem's guess. A single
+  /// problem's (one phase's); a program of several starts from a ProgramStart.
   std::optional<Trajectory> warm_start;
   /// What warm_start is (see WarmStartKind).
   WarmStartKind warm_start_kind = WarmStartKind::kGuess;
@@ -91,8 +101,13 @@ struct SolveSetup {
   SolveOptions options;
 };
 
-/// Solves `problem` (see the file comment).
+/// Solves `problem` (see the file comment): its one-phase program's only report.
 SolveReport solve(const TrajectoryProblem& problem, const SolveOptions& options = {});
+/// Solves a co-design program, reported task by task (coopt/study/program_report.h); from
+/// `start` if it fits the program. Bad input throws std::invalid_argument naming the task;
+/// a solver failure is in r.solver.status, and the tasks' reports say where.
+ProgramReport solve(const CoDesignProblem& problem, const SolveOptions& options = {},
+                    const ProgramStart* start = nullptr);
 inline SolveReport solve(const SolveSetup& setup) { return solve(setup.problem, setup.options); }
 
 }  // namespace coopt::study

@@ -9,7 +9,7 @@
 // (the others' best design), the last is B's own best design (B solved alone, the others at
 // that design); between them eps runs evenly from the first's J_B to the last's. The first
 // point between them starts from the first end's optimum (its point: that program has no
-// eps row, so no multipliers), each later one from the point before it (a SharedStart: its
+// eps row, so no multipliers), each later one from the point before it (a ProgramStart: its
 // optimum and multipliers, the same program with another eps), falling back to the guesses
 // when that fails; with continuation = false every point starts from the guesses. At the two ends J_B is B re-solved at the design (with weight 0 B's trajectory in
 // the shared solve is only feasible, not best).
@@ -24,13 +24,13 @@
 #include <vector>
 
 #include "coopt/co_design_problem.h"
-#include "coopt/study/solve_tasks.h"
+#include "coopt/study/solve.h"
 
 namespace coopt::study {
 
 struct TaskFrontPoint {
   double epsilon = std::numeric_limits<double>::infinity();  ///< J_B's bound (infinite: none)
-  MultiTaskReport report;  ///< the shared solve (at the last point: with the design fixed at B's own)
+  ProgramReport report;  ///< the shared solve (at the last point: with the design fixed at B's own)
   double constrained = std::numeric_limits<double>::quiet_NaN();  ///< J_B
   double others = std::numeric_limits<double>::quiet_NaN();       ///< sum_{k != B} w_k J_k
   bool good() const { return report.good(); }

@@ -1,14 +1,14 @@
-// coopt/study/solve_tasks.h: one solve of several tasks sharing a design
-// (coopt/co_design_problem.h), reported task by task, and the price of sharing:
+// coopt/study/program_report.h: what a solve of a co-design program (coopt/co_design_problem.h)
+// returns, task by task or phase by phase (study::solve, coopt/study/solve.h):
 //
-//   coopt::study::MultiTaskReport r = coopt::study::solveTasks(robust);
+//   coopt::study::ProgramReport r = coopt::study::solve(robust);
 //   for (const auto& t : r.tasks) std::cout << t.name << " " << t.report.solver.objective << "\n";
-//   auto price = coopt::study::priceOfSharing(robust, r);   // each task solved alone too
 //
 // Each task's SolveReport is what study::solve would report at that task's share of the
 // point: its trajectory, its own objective J_k (report.solver.objective; the iterations and
-// times are the shared solve's), its verification by re-simulation, and its sensitivities
-// from its share of the multipliers.
+// times are the program's), its verification by re-simulation, and its sensitivities from
+// its share of the multipliers. A single problem's program has one task, whose report is the
+// single solve's.
 //
 // Pitfalls:
 //  1. A task's sensitivities are those of the combined objective (sum_k w_k J_k, or the worst
@@ -17,17 +17,18 @@
 //  2. With the worst case, every task is solved again at the shared design (see
 //     TaskReport::resolved_at_design): the epigraph form says nothing of the tasks that are
 //     not the worst.
-//  3. options.collocation, if set, applies to every task; otherwise each takes its own defaults.
-//     Warm starts and their multipliers are not used yet.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "coopt/co_design_problem.h"
-#include "coopt/study/solve.h"
+#include "coopt/derivative_check.h"
+#include "coopt/nlp_multipliers.h"
+#include "coopt/study/solve_report.h"
 
 namespace coopt::study {
 
@@ -63,7 +64,7 @@ struct ChainedReplay {
   bool passed() const { return deviation <= tolerance; }
 };
 
-struct MultiTaskReport {
+struct ProgramReport {
   std::string name;
   TaskCombination combination = TaskCombination::kWeightedSum;
   SolverStats solver;       ///< the shared solve; objective: the combined one
@@ -71,55 +72,28 @@ struct MultiTaskReport {
   std::vector<TaskReport> tasks;  ///< or the phases, in time order
   std::vector<LinkCheck> links;   ///< phases: one per link
   std::vector<ChainedReplay> chain;  ///< phases: one per phase after the first
-  /// The shared program's last iterate and its multipliers (a SharedStart for a nearby
-  /// solve of the same program); empty before an iterate.
+  /// The program's last iterate and its multipliers (a ProgramStart for a nearby solve of
+  /// the same program); empty before an iterate.
   Eigen::VectorXd z;
   NlpMultipliers multipliers;
-  StartRecord start;  ///< how the shared solve started: warm from a SharedStart, or not
+  StartRecord start;  ///< how the solve started: from a warm start or a ProgramStart, or not
+  /// With SolveOptions::check_derivatives: the program's check where the solve started
+  /// (random multipliers) and where it ended (the solver's multipliers).
+  std::optional<DerivativeCheck> derivatives_at_start, derivatives_at_solution;
   /// Every task re-simulated within its tolerances (and every link through the re-simulation,
   /// and every later phase replayed through the links).
   bool verified() const;
   bool good() const { return solver.converged() && verified(); }
 };
 
-/// A nearby optimum of the same shared program (MultiTaskReport::z and ::multipliers), such as
-/// the previous point of a front: the solve starts there with its duals and a small barrier
+/// A nearby optimum of the same program (ProgramReport::z and ::multipliers), such as the
+/// previous point of a front: the solve starts there with its duals and a small barrier
 /// parameter (SolveOptions::warm_mu_init), as a single problem from a nearby optimum does.
 /// One of another size, or not finite, is not used; a warm solve that fails is solved again
-/// from the tasks' own starts (MultiTaskReport::start says so).
-struct SharedStart {
+/// from the tasks' own starts (ProgramReport::start says so).
+struct ProgramStart {
   Eigen::VectorXd z;
   NlpMultipliers multipliers;
 };
-
-/// Solves the tasks together (see the file comment). Bad input throws std::invalid_argument
-/// naming the task; a solver failure is in r.solver.status, and the tasks' reports say where.
-MultiTaskReport solveTasks(const CoDesignProblem& problem, const SolveOptions& options = {},
-                           const SharedStart* start = nullptr);
-
-/// The phases replayed in a chain (ChainedReplay; solveTasks fills MultiTaskReport::chain
-/// with it): one per phase after the first that follows a replayable one, none when the
-/// first phase's own replay is not finite. A phase without an iterate, or after one whose
-/// replay failed, gets an infinite deviation.
-std::vector<ChainedReplay> replayThroughLinks(const CoDesignProblem& problem, const std::vector<TaskReport>& phases,
-                                              const Eigen::VectorXd& params, const VerificationOptions& options = {});
-
-/// What sharing the design costs one task.
-struct SharingPrice {
-  std::string task;
-  double shared = 0.0;      ///< J_k at the shared design (from the shared solve)
-  double own = 0.0;         ///< J_k at its own best design: the task solved alone
-  Eigen::VectorXd own_params;  ///< that design (SI)
-  bool own_good = false;    ///< the solve alone converged and verified
-  double price() const { return shared - own; }
-};
-
-/// Each task solved alone from its own guess (study::solve), against its share of `shared`.
-std::vector<SharingPrice> priceOfSharing(const CoDesignProblem& problem, const MultiTaskReport& shared,
-                                         const SolveOptions& options = {});
-
-/// The problem with its design fixed at `params` (bounds value:value): a task's objective at
-/// another design, re-solved.
-TrajectoryProblem withFixedDesign(TrajectoryProblem problem, const Eigen::VectorXd& params);
 
 }  // namespace coopt::study
