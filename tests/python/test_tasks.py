@@ -1,4 +1,4 @@
-"""coopt.solve_tasks against closed forms and `coopt solve`: hopper_jump's two phases (0.1 s),
+"""coopt.solve of problems of several tasks or phases against closed forms and `coopt solve`: hopper_jump's two phases (0.1 s),
 bat_perch_robust's three tasks sharing the bat's masses (one weighted solve and its price of
 sharing, about 16 s); cart_sprint_cruise's front of tasks against its closed forms (0.5 s)."""
 import json
@@ -22,15 +22,15 @@ def apex(m):
 
 @pytest.fixture(scope="module")
 def hopper():
-    return coopt.solve_tasks("hopper_jump")
+    return coopt.solve("hopper_jump")
 
 
 def test_the_co_design_problems_are_listed_apart():
     tasks = coopt.co_design_problems()
     assert {"hopper_jump", "bat_perch_robust"} <= set(tasks)
     assert not set(tasks) & set(coopt.problems())  # coopt.solve takes every name of problems()
-    with pytest.raises(ValueError, match="coopt.solve_tasks"):
-        coopt.solve("hopper_jump")
+    with pytest.raises(ValueError, match="only tasks combine"):
+        coopt.solve("mass_rail", combination="weighted")
     assert "lift_off" in coopt.describe("hopper_jump")
 
 
@@ -67,7 +67,7 @@ def test_each_phase_is_the_command_lines_solution_json(hopper, cli, tmp_path):
 
 def test_settings_are_the_command_lines_set(cli, tmp_path):
     settings = {"task.flight.knots": 21, "ipopt.tol": 1e-10}
-    r = coopt.solve_tasks("hopper_jump", settings=settings, threads=1)
+    r = coopt.solve("hopper_jump", settings=settings, threads=1)
     code, _, err = cli("solve", "hopper_jump", "--set", "task.flight.knots=21", "--set", "ipopt.tol=1e-10",
                        "--threads", 1, "--out", tmp_path)
     assert code == 0, err
@@ -78,30 +78,28 @@ def test_settings_are_the_command_lines_set(cli, tmp_path):
 
 def test_bad_input_raises_value_error_naming_it():
     with pytest.raises(ValueError, match="landing"):
-        coopt.solve_tasks("hopper_jump", settings={"task.landing.knots": 21})
+        coopt.solve("hopper_jump", settings={"task.landing.knots": 21})
     with pytest.raises(ValueError, match="task.push.bounds.motor_mass"):  # the design is shared
-        coopt.solve_tasks("hopper_jump", settings={"task.push.bounds.motor_mass": (0.1, 1.0)})
+        coopt.solve("hopper_jump", settings={"task.push.bounds.motor_mass": (0.1, 1.0)})
     with pytest.raises(ValueError, match="worst case"):  # phases add up
-        coopt.solve_tasks("hopper_jump", combination="worst-case")
+        coopt.solve("hopper_jump", combination="worst-case")
     with pytest.raises(ValueError, match="combination"):
-        coopt.solve_tasks("hopper_jump", combination="sum")
+        coopt.solve("hopper_jump", combination="sum")
     with pytest.raises(ValueError, match="knots"):  # per task, as settings
-        coopt.solve_tasks("hopper_jump", knots=21)
-    with pytest.raises(ValueError, match="coopt.solve solves it"):
-        coopt.solve_tasks("bat_perch")
+        coopt.solve("hopper_jump", knots=21)
 
 
 def test_a_failed_solve_raises_solve_error_with_its_result():
     with pytest.raises(coopt.SolveError) as raised:
-        coopt.solve_tasks("hopper_jump", max_iter=3)
+        coopt.solve("hopper_jump", max_iter=3)
     r = raised.value.result
     assert r.status == "Maximum_Iterations_Exceeded" and r.iterations == 3 and not r.good
-    assert coopt.solve_tasks("hopper_jump", max_iter=3, check=False).iterations == 3
+    assert coopt.solve("hopper_jump", max_iter=3, check=False).iterations == 3
 
 
 def test_the_robust_bat_keeps_the_thesis_masses_and_prices_them():
     # The slow one (about 16 s): the weighted solve, then each task alone.
-    r = coopt.solve_tasks("bat_perch_robust")
+    r = coopt.solve("bat_perch_robust")
     assert r.good and not r.phased and r.links == [] and list(r.tasks) == ["thesis", "steep", "backspin"]
     assert r.tasks["thesis"].final_time == pytest.approx(0.2657959, abs=1e-6)
     assert r.params == pytest.approx({"alpha_fl": 0.010, "alpha_t": 0.010, "alpha_m": 0.030}, abs=1e-6)

@@ -28,11 +28,11 @@ from ._options import solve_request
 from ._problem import Problem
 from ._result import Result, SolveError, load
 from ._studies import MultistartResult, StudyResult
-from ._tasks import TaskFront, TasksResult, solve_tasks, task_front
+from ._tasks import TaskFront, TasksResult, solve_program, task_front
 
 __all__ = ["problems", "describe", "load_plugin", "problem", "Problem", "solve", "Result", "SolveError", "load",
            "sweep", "pareto", "multistart", "StudyResult", "MultistartResult",
-           "co_design_problems", "solve_tasks", "TasksResult", "task_front", "TaskFront"]
+           "co_design_problems", "TasksResult", "task_front", "TaskFront"]
 
 
 def problems():
@@ -43,7 +43,7 @@ def problems():
 
 def co_design_problems():
     """{name: one-line summary} of the problems of several tasks sharing a design, or of
-    phases joined by links (`coopt list` shows both kinds): coopt.solve_tasks solves them."""
+    phases joined by links (`coopt list` shows both kinds): coopt.solve solves them too."""
     return dict(_coopt.co_design_problems())
 
 
@@ -89,9 +89,16 @@ def solve(problem, *, check=True, **options):
     Returns a Result. With check=True (the default) a solve that fails, or converges to a
     point the verification refuses, raises SolveError (its .result is that point); with
     check=False it is returned (None if the solver never iterated).
+
+    A problem of several tasks or phases (coopt.co_design_problems()) is solved as one
+    program and returns a TasksResult: it takes settings (``task.NAME.KEY`` edits one task,
+    ``KEY`` every task), threads, Ipopt's options, and combination ('weighted' or
+    'worst-case', tasks only).
     """
-    if isinstance(problem, str) and problem in co_design_problems():  # else "unknown problem"
-        raise ValueError(f"{problem} is a problem of several tasks: coopt.solve_tasks solves it")
+    if isinstance(problem, str) and problem in co_design_problems():
+        return solve_program(problem, check=check, **options)
+    if "combination" in options:
+        raise ValueError(f"combination: {_name(problem)} is a single problem; only tasks combine")
     request = solve_request(problem, **options)
     try:
         native = _coopt.solve(request)

@@ -108,7 +108,7 @@ def task_front(name, task, points=9, *, continuation=True, **options):
     """Task ``task``'s Pareto front against the other tasks of ``name`` by the
     epsilon-constraint (coopt/study/task_front.h): the first point leaves J_task free, the
     last is the task's own best design, and between them each point starts from the one
-    before (continuation=False: from the guesses). Takes the options coopt.solve_tasks takes.
+    before (continuation=False: from the guesses). Takes the options coopt.solve takes for such a problem.
     Returns a TaskFront; a point that fails or is not verified is in it as it ended
     (its result's ``good`` says so). Bad input (an unknown task, points < 2, a phased
     problem) raises ValueError."""
@@ -119,8 +119,9 @@ def task_front(name, task, points=9, *, continuation=True, **options):
     return TaskFront(task, _coopt.task_front(request, task, points, bool(continuation)))
 
 
-def solve_tasks(name, *, combination="weighted", check=True, **options):
-    """Solves a problem of several tasks (coopt.co_design_problems()) as `coopt solve NAME`:
+def solve_program(name, *, combination="weighted", check=True, **options):
+    """coopt.solve of a problem of several tasks or phases (coopt.co_design_problems()), as
+    `coopt solve NAME`:
     settings ({KEY: VALUE} as --set; ``task.NAME.KEY`` edits one task, ``KEY`` every task,
     the design's keys and ``ipopt.*`` only unprefixed), threads, and Ipopt's options as
     coopt.solve takes them (tol, max_iter, hessian, scaling, print_level, ipopt). Returns a
@@ -131,7 +132,7 @@ def solve_tasks(name, *, combination="weighted", check=True, **options):
     _refuse_untaken(name, options)
     request = solve_request(name, **options)
     try:
-        native = _coopt.solve_tasks(request, combination)
+        native = _coopt.solve_program(request, combination)
     except KeyboardInterrupt as e:  # .result: the interrupted solve, as coopt.solve's
         native = getattr(e, "result", None)
         e.result = TasksResult(native) if native is not None else None

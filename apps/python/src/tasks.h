@@ -51,7 +51,7 @@ struct NativeFrontPoint {
 };
 
 /// `points` points of task B's front against the others (study::taskFront) of the problem
-/// `request.problem` with `request.set` applied, as solveTasks reads the request; each
+/// `request.problem` with `request.set` applied, as study::solve reads the request; each
 /// point after the first between the ends from the one before when `continuation`. Bad
 /// input (an unknown task, fewer than 2 points, a phased problem) throws std::invalid_argument.
 std::vector<NativeFrontPoint> taskFront(const io::SolveRequest& request, const std::string& task, int points,

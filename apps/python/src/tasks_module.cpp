@@ -68,7 +68,7 @@ void bindTasks(py::module_& m) {
       });
 
   m.def(
-      "solve_tasks",
+      "solve_program",
       [](const io::SolveRequest& request, const std::string& combination) {
         const StopToken stop = StopToken::create();
         return runInterruptibly(
