@@ -9,18 +9,19 @@
 #include "exit_code.h"
 #include "plot_runner.h"
 #include "task_files.h"
+#include "task_options.h"
 
 namespace coopt {
 
-int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const std::string& directory,
-              bool plot, std::ostream& out) {
-  const study::ProgramReport r = study::solve(problem, options);
+int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const study::ProgramStart* start,
+              const std::string& directory, bool plot, std::ostream& out) {
+  const study::ProgramReport r = study::solve(problem, options, start);
   const TrajectoryProblem& first = problem.tasks.front().problem;
   char line[256];
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " phases, "
       << first.plant->numParams() << " design parameters)\n";
   out << "status        " << r.solver.message << ", " << r.solver.iterations << " iterations in " << r.solver.wall_time
-      << " s\n";
+      << " s" << startNote(r.start) << "\n";
   if (r.params.size()) {
     const std::vector<std::string> names = first.plant->paramNames();
     out << "design       ";

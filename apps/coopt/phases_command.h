@@ -13,8 +13,9 @@
 namespace coopt {
 
 /// Exit code (exit_code.h): solved and verified, a solve failed, not verified, interrupted.
-/// With plot, each phase's figures too (as coopt plot DIR/PHASE).
-int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const std::string& directory,
-              bool plot, std::ostream& out);
+/// With plot, each phase's figures too (as coopt plot DIR/PHASE). From `start` if given
+/// (--init: a saved solution of the problem, coopt/io/program_solution_reader.h).
+int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const study::ProgramStart* start,
+              const std::string& directory, bool plot, std::ostream& out);
 
 }  // namespace coopt

@@ -17,13 +17,19 @@ std::string unsupported(const SolveArgs& a) {
   if (!a.config.empty()) return "--config";
   if (a.knots || !a.transcription.empty() || !a.formulation.empty() || !a.time_steps.empty() || !a.quadrature.empty())
     return "the collocation options (--set KEY=VALUE sets them: knots, transcription, ...)";
-  if (!a.init.empty() || !a.init_document.empty()) return "--init";
+  if (!a.init_document.empty()) return "a warm start given as a document";
   if (!a.mesh_file.empty() || !a.mesh.empty() || a.refine > 0.0) return "meshes and --refine";
   if (a.bound_midpoints || a.check_derivatives) return "--bound-midpoints and --check-derivatives";
   return "";
 }
 
 }  // namespace
+
+std::string startNote(const study::StartRecord& start) {
+  if (start.fell_back) return " (the saved start failed: solved again from the guesses)";
+  if (!start.warm) return "";
+  return start.with_multipliers ? " (from the saved solution and its multipliers)" : " (from the saved solution)";
+}
 
 void prepareTasks(const MultiTaskEntry& entry, const SolveArgs& a, CoDesignProblem& problem,
                   study::SolveOptions& options) {

@@ -1,9 +1,11 @@
 // task_options.h: what every command on a problem of several tasks (or of phases) takes from
 // the command line, read one way: the problem, --set's settings (io::applyTaskSettings),
-// --threads and Ipopt's options, the raw --ipopt ones after --set. What such a problem cannot
-// take yet (--config, the collocation options, --init, meshes) would be ignored, so it is
-// refused by name.
+// --threads and Ipopt's options, the raw --ipopt ones after --set, --init's file (read by the
+// commands, coopt/io/program_solution_reader.h). What such a problem cannot take yet
+// (--config, the collocation options, meshes) would be ignored, so it is refused by name.
 #pragma once
+
+#include <string>
 
 #include "coopt/co_design_problem.h"
 #include "coopt/problem_registry.h"
@@ -17,5 +19,9 @@ namespace coopt {
 /// bad raw option (exit 2).
 void prepareTasks(const MultiTaskEntry& entry, const SolveArgs& args, CoDesignProblem& problem,
                   study::SolveOptions& options);
+
+/// How a program's solve started, for its status line: "" from the guesses,
+/// " (from the saved solution and its multipliers)", ...
+std::string startNote(const study::StartRecord& start);
 
 }  // namespace coopt

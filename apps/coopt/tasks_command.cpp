@@ -2,9 +2,11 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "coopt/io/program_solution_reader.h"
 #include "coopt/io/tasks_file.h"
 #include "coopt/study/price_of_sharing.h"
 #include "coopt/study/solve.h"
@@ -45,13 +47,20 @@ std::string design(const TrajectoryProblem& p, const Eigen::VectorXd& params) {
 int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out) {
   CoDesignProblem problem;
   study::SolveOptions options;
+  std::optional<study::ProgramStart> starts[2];  // --init's, for each combination
   try {
     prepareTasks(entry, a, problem, options);
+    for (int c = 0; c < 2 && !a.init.empty(); ++c) {
+      problem.combination = c == 0 ? TaskCombination::kWeightedSum : TaskCombination::kWorstCase;
+      if (c == 0 || !problem.phased()) starts[c] = io::readProgramSolution(a.init, problem);
+    }
+    problem.combination = TaskCombination::kWeightedSum;
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  if (problem.phased()) return runPhases(problem, options, a.out, a.plot, out);  // one trajectory: no price of sharing
+  if (problem.phased())  // one trajectory: no price of sharing
+    return runPhases(problem, options, starts[0] ? &*starts[0] : nullptr, a.out, a.plot, out);
   const TrajectoryProblem& first = problem.tasks.front().problem;
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " tasks sharing "
       << first.plant->numParams() << " design parameters)\n";
@@ -60,9 +69,9 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
   for (int c = 0; c < 2; ++c) {
     problem.combination = c == 0 ? TaskCombination::kWeightedSum : TaskCombination::kWorstCase;
     study::ProgramReport& r = reports[c];
-    r = study::solve(problem, options);
+    r = study::solve(problem, options, starts[c] ? &*starts[c] : nullptr);
     out << toString(problem.combination) << (c == 0 ? "      " : "    ") << r.solver.message << ", "
-        << r.solver.iterations << " iterations in " << r.solver.wall_time << " s\n";
+        << r.solver.iterations << " iterations in " << r.solver.wall_time << " s" << startNote(r.start) << "\n";
     if (r.params.size()) out << "  design      " << design(first, r.params) << "\n";
     for (size_t k = 0; k < r.tasks.size(); ++k) {
       const study::TaskReport& t = r.tasks[k];

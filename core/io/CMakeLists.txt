@@ -4,10 +4,12 @@
 coopt_add_library(coopt_io io SOURCES
   src/atomic_file.cpp
   src/job_list.cpp
+  src/json_file.cpp
   src/multistart_file.cpp
   src/outcome_file.cpp
   src/outcome_reader.cpp
   src/problem_description.cpp
+  src/program_solution_reader.cpp
   src/settings.cpp
   src/solution_files.cpp
   src/solution_reader.cpp

@@ -71,6 +71,22 @@ if(NOT kind STREQUAL "phases" OR NOT first STREQUAL "push" OR NOT second STREQUA
   message(FATAL_ERROR "hopper_jump's solution.json: kind '${kind}', phases '${first}', '${second}'")
 endif()
 
+# --init from its own solution.json: the program starts at its optimum, with every phase's
+# and the link's multipliers, and stays there (at most 5 iterations; 0 here), on the same
+# design and jump. Another problem's file, or a missing one, is refused before any solve.
+run(0 ${COOPT} solve hopper_jump --init ${WORK}/hopper/solution.json --out ${WORK}/hopper_init)
+expect_in("${out}" "(from the saved solution and its multipliers)")
+expect_in("${out}" "design        motor_mass = 0.59905 kg")
+expect_in("${out}" "objective     -0.743569874 (the phases' objectives summed)")
+string(REGEX MATCH "tolerance, ([0-9]+) iterations" _ "${out}")
+if(CMAKE_MATCH_1 STREQUAL "" OR CMAKE_MATCH_1 GREATER 5)
+  message(FATAL_ERROR "hopper_jump --init took '${CMAKE_MATCH_1}' iterations, expected at most 5:\n${out}")
+endif()
+run(2 ${COOPT} solve hopper_jump --init ${WORK}/hopper/push/solution.json --out ${WORK}/hopper_bad)
+expect_in("${err}" "is not a solution of 'hopper_jump'")
+run(2 ${COOPT} solve hopper_jump --init ${WORK}/nosuch.json --out ${WORK}/hopper_bad)
+expect_in("${err}" "nosuch.json: cannot be read")
+
 # The front of one task against the others (cart_sprint_cruise, 0.5 s): a table and pareto.csv,
 # from the cruise's largest effort (the sprint's best motor) to its least (its own best).
 run(0 ${COOPT} pareto cart_sprint_cruise --objectives sprint,cruise --points 3 --out ${WORK}/front)

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_file.h"
+
 namespace coopt::io {
 namespace {
 
@@ -14,16 +16,6 @@ using nlohmann::json;
 
 [[noreturn]] void refuse(const std::string& path, const std::string& what) {
   throw std::invalid_argument(path + ": " + what);
-}
-
-// Line and column (from 1) of a byte offset, for parse errors.
-std::string position(const std::string& text, size_t byte) {
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, column = 1;
-    else ++column;
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
 const json& field(const json& j, const char* name, const std::string& path) {
@@ -52,14 +44,6 @@ void expectNames(const json& j, const char* key, const std::vector<std::string>&
   for (size_t i = 0; i < names.size(); ++i)
     if (!v[i].is_string() || v[i].get<std::string>() != names[i])
       refuse(path, std::string(key) + "[" + std::to_string(i) + "] is not \"" + names[i] + "\"");
-}
-
-std::string fileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) refuse(path, "cannot be read");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 int count(const json& v, const std::string& what, const std::string& path) {
@@ -103,18 +87,6 @@ study::SolutionMultipliers multipliersOf(const json& m, const std::string& path,
   return out;
 }
 
-json parsed(const std::string& text, const std::string& path) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    refuse(path, "is not JSON (" + position(text, e.byte > 0 ? e.byte - 1 : 0) + ")");
-  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
-    refuse(path, std::string("is not usable JSON (") + e.what() + ")");
-  }
-  return j;
-}
-
 Trajectory trajectoryOf(const json& j, const std::string& path, const TrajectoryProblem& problem) {
   const json& name = field(j, "problem", path);
   if (!name.is_string()) refuse(path, "\"problem\" is not a string");
@@ -150,20 +122,20 @@ Trajectory trajectoryOf(const json& j, const std::string& path, const Trajectory
 }  // namespace
 
 Trajectory readSolutionTrajectory(const std::string& path, const TrajectoryProblem& problem) {
-  return parseSolutionTrajectory(fileText(path), path, problem);
+  return parseSolutionTrajectory(detail::fileText(path), path, problem);
 }
 
 Trajectory parseSolutionTrajectory(const std::string& text, const std::string& path,
                                    const TrajectoryProblem& problem) {
-  return trajectoryOf(parsed(text, path), path, problem);
+  return trajectoryOf(detail::parsedJson(text, path), path, problem);
 }
 
 study::WarmPoint readSolution(const std::string& path, const TrajectoryProblem& problem) {
-  return parseSolution(fileText(path), path, problem);
+  return parseSolution(detail::fileText(path), path, problem);
 }
 
 study::WarmPoint parseSolution(const std::string& text, const std::string& path, const TrajectoryProblem& problem) {
-  const json j = parsed(text, path);
+  const json j = detail::parsedJson(text, path);
   study::WarmPoint w{trajectoryOf(j, path, problem), std::nullopt};
   if (j.contains("multipliers")) w.multipliers = multipliersOf(j.at("multipliers"), path, problem);
   return w;

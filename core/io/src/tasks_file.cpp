@@ -46,7 +46,11 @@ std::string phasesDocument(const study::ProgramReport& report) {
   doc["kind"] = "phases";
   json links = json::array();
   for (const study::LinkCheck& l : report.links)
-    links.push_back({{"name", l.name}, {"residual", l.residual}, {"tolerance", l.tolerance}, {"passed", l.passed()}});
+    links.push_back({{"name", l.name},
+                     {"residual", l.residual},
+                     {"tolerance", l.tolerance},
+                     {"passed", l.passed()},
+                     {"multipliers", std::vector<double>(l.multipliers.data(), l.multipliers.data() + l.multipliers.size())}});
   doc["links"] = std::move(links);
   json chain = json::array();
   for (const study::ChainedReplay& c : report.chain)

@@ -53,6 +53,38 @@ LinkCheck checkLink(const PhaseLink& link, const SolveReport& before, const Solv
   return check;
 }
 
+// The program's multipliers from each task's and each link's own (a saved program's): every
+// task's must index its own layout here, every link's fit its rows; nullopt otherwise. A
+// design column's bound multipliers are the first task's (each task holds the program's).
+std::optional<NlpMultipliers> assembledMultipliers(const CoDesignProblem& problem, DesignCollocation& nlp,
+                                                   const ProgramStart& start) {
+  // The worst case's rows' multipliers are saved nowhere, and its saved tasks are re-solved
+  // at the shared design (TaskReport::resolved_at_design): their duals are another NLP's.
+  if (start.link_multipliers.size() != problem.links.size() || problem.combination == TaskCombination::kWorstCase)
+    return std::nullopt;
+  NlpMultipliers m{Eigen::VectorXd::Zero(nlp.numConstraints()), Eigen::VectorXd::Zero(nlp.numVariables()),
+                   Eigen::VectorXd::Zero(nlp.numVariables())};
+  for (int k = nlp.numTasks() - 1; k >= 0; --k) {  // the first task's design columns last: kept
+    const PhaseCollocation& phase = nlp.task(k);
+    const std::optional<SolutionMultipliers>& given = start.tasks[k].multipliers;
+    const NlpLayout layout{problem.tasks[k].problem.name, phase.numVariables(), phase.numConstraints(), phase.options()};
+    if (!given || !sameLayout(given->layout, layout) || !given->values.fits(layout.variables, layout.constraints))
+      return std::nullopt;
+    m.constraints.segment(nlp.firstTaskRow(k), phase.numConstraints()) = given->values.constraints;
+    const std::vector<int>& columns = nlp.taskColumns(k);
+    for (size_t c = 0; c < columns.size(); ++c) {
+      m.lower(columns[c]) = given->values.lower(c);
+      m.upper(columns[c]) = given->values.upper(c);
+    }
+  }
+  for (size_t l = 0; l < problem.links.size(); ++l) {
+    const ConstraintBinding& b = nlp.binding(problem.links[l].name);
+    if (start.link_multipliers[l].size() != b.rows) return std::nullopt;
+    m.constraints.segment(b.first_row, b.rows) = start.link_multipliers[l];
+  }
+  return m;
+}
+
 std::vector<CollocationOptions> collocationsOf(const CoDesignProblem& problem, const SolveOptions& options) {
   std::vector<CollocationOptions> collocation = tasksDefaults(problem);
   if (options.collocation) std::fill(collocation.begin(), collocation.end(), *options.collocation);
@@ -70,6 +102,15 @@ const NlpMultipliers* placeStart(const CoDesignProblem& problem, DesignCollocati
     const bool duals = start->multipliers.fits(nlp.numVariables(), nlp.numConstraints());
     r.start.with_multipliers = duals;
     return duals ? &start->multipliers : nullptr;
+  }
+  if (start && start->z.size() == 0 && static_cast<int>(start->tasks.size()) == nlp.numTasks() && nlp.numTasks() > 1) {
+    for (int k = 0; k < nlp.numTasks(); ++k) nlp.task(k).setInitialGuess(start->tasks[k].trajectory);
+    r.start.warm = r.start.near_optimum = true;
+    mapped = assembledMultipliers(problem, nlp, *start);
+    r.start.with_multipliers = mapped.has_value();
+    r.start.multipliers_unused = !mapped && std::any_of(start->tasks.begin(), start->tasks.end(),
+                                                        [](const WarmPoint& w) { return w.multipliers.has_value(); });
+    return mapped ? &*mapped : nullptr;
   }
   if (!options.warm_start) return nullptr;
   if (nlp.numTasks() != 1)
@@ -139,8 +180,10 @@ ProgramReport solveOnce(const CoDesignProblem& problem, const SolveOptions& opti
     r.tasks.push_back(std::move(t));
   }
   if (iterated)
-    for (size_t l = 0; l < problem.links.size(); ++l)
+    for (size_t l = 0; l < problem.links.size(); ++l) {
       r.links.push_back(checkLink(problem.links[l], r.tasks[l].report, r.tasks[l + 1].report, r.params));
+      r.links.back().multipliers = nlp.binding(problem.links[l].name).multipliers(result.constraint_multipliers);
+    }
   if (problem.phased() && iterated) r.chain = replayThroughLinks(problem, r.tasks, r.params, options.verification);
   return r;
 }

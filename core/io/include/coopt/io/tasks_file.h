@@ -4,7 +4,7 @@
 // "name", "weight" and "resolved_at_design", beside the shared design and what joins them:
 //
 //   phases: {"problem", "kind": "phases", "status", "iterations", "objective", "design",
-//            "links": [{"name", "residual", "tolerance", "passed"}], "phases": [{"name", ...}]}
+//            "links": [{"name", "residual", "tolerance", "passed", "multipliers"}], "phases": [{"name", ...}]}
 //   tasks:  {"problem", "kind": "tasks", "combinations": {"weighted" | "worst-case": {"status",
 //            "iterations", "objective", "design", "tasks": [{"name", ...}]}},
 //            "price_of_sharing": {NAME: {"own", "own_design", "own_verified", "shared"}}}

@@ -29,6 +29,7 @@
 #include "coopt/derivative_check.h"
 #include "coopt/nlp_multipliers.h"
 #include "coopt/study/solve_report.h"
+#include "coopt/study/warm_point.h"
 
 namespace coopt::study {
 
@@ -48,6 +49,8 @@ struct LinkCheck {
   std::string name;
   double residual = 0.0;   ///< max_r |psi_r| outside its bounds
   double tolerance = 0.0;  ///< the larger of the two phases' headline tolerances
+  /// Its rows' multipliers at the returned point (DesignCollocation::binding); empty before an iterate.
+  Eigen::VectorXd multipliers;
   bool passed() const { return residual <= tolerance; }
 };
 
@@ -86,14 +89,21 @@ struct ProgramReport {
   bool good() const { return solver.converged() && verified(); }
 };
 
-/// A nearby optimum of the same program (ProgramReport::z and ::multipliers), such as the
-/// previous point of a front: the solve starts there with its duals and a small barrier
-/// parameter (SolveOptions::warm_mu_init), as a single problem from a nearby optimum does.
-/// One of another size, or not finite, is not used; a warm solve that fails is solved again
-/// from the tasks' own starts (ProgramReport::start says so).
+/// A nearby optimum of the same program, such as the previous point of a front
+/// (ProgramReport::z and ::multipliers), or a saved one (coopt/io/program_solution_reader.h:
+/// each task's trajectory and multipliers, each link's multipliers): the solve starts there
+/// with its duals and a small barrier parameter (SolveOptions::warm_mu_init), as a single
+/// problem from a nearby optimum does. A z of another size, or not finite, is not used (nor
+/// are `tasks` of another count); a warm solve that fails is solved again from the tasks'
+/// own starts (ProgramReport::start says so).
 struct ProgramStart {
   Eigen::VectorXd z;
   NlpMultipliers multipliers;
+  /// Without z: each task's trajectory (resampled onto its mesh; the design from the first)
+  /// and its multipliers, used when every task's fit its layout (multipliers.h) ...
+  std::vector<WarmPoint> tasks;
+  /// ... and each link's rows' (LinkCheck::multipliers).
+  std::vector<Eigen::VectorXd> link_multipliers;
 };
 
 }  // namespace coopt::study
