@@ -14,14 +14,16 @@
 namespace coopt {
 
 int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const study::ProgramStart* start,
-              const std::string& directory, bool plot, std::ostream& out) {
-  const study::ProgramReport r = study::solve(problem, options, start);
+              const SolveArgs& args, std::ostream& out) {
+  const std::string& directory = args.out;
+  const bool plot = args.plot;
+  const study::ProgramReport r = solveOrRefine(problem, options, start, args);
   const TrajectoryProblem& first = problem.tasks.front().problem;
   char line[256];
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " phases, "
       << first.plant->numParams() << " design parameters)\n";
   out << "status        " << r.solver.message << ", " << r.solver.iterations << " iterations in " << r.solver.wall_time
-      << " s" << startNote(r.start) << "\n";
+      << " s" << startNote(r) << "\n";
   if (r.params.size()) {
     const std::vector<std::string> names = first.plant->paramNames();
     out << "design       ";
@@ -45,6 +47,7 @@ int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options
     const int written = writeTaskFiles(s, directory + "/" + t.name, plot);
     if (written != kSolved) code = written;
   }
+  out << refinementNote(r);
   for (const study::LinkCheck& l : r.links) {
     std::snprintf(line, sizeof line, "  link %-6s residual through the re-simulation %.3g (tolerance %.3g): %s\n",
                   l.name.c_str(), l.residual, l.tolerance, l.passed() ? "PASSED" : "FAILED");

@@ -20,8 +20,16 @@ namespace coopt {
 void prepareTasks(const MultiTaskEntry& entry, const SolveArgs& args, CoDesignProblem& problem,
                   study::SolveOptions& options);
 
+/// The solve, or with --refine (args.refine > 0) the refinement of each task's mesh
+/// (study::refineMesh). Throws std::invalid_argument for --init with --refine.
+study::ProgramReport solveOrRefine(const CoDesignProblem& problem, const study::SolveOptions& options,
+                                   const study::ProgramStart* start, const SolveArgs& args);
+
+/// One line per task that was refined: its solves, first and last intervals, largest estimate.
+std::string refinementNote(const study::ProgramReport& report);
+
 /// How a program's solve started, for its status line: "" from the guesses,
 /// " (from the saved solution and its multipliers)", ...
-std::string startNote(const study::StartRecord& start);
+std::string startNote(const study::ProgramReport& report);
 
 }  // namespace coopt

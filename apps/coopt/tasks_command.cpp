@@ -60,7 +60,7 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
     return kBadInput;
   }
   if (problem.phased())  // one trajectory: no price of sharing
-    return runPhases(problem, options, starts[0] ? &*starts[0] : nullptr, a.out, a.plot, out);
+    return runPhases(problem, options, starts[0] ? &*starts[0] : nullptr, a, out);
   const TrajectoryProblem& first = problem.tasks.front().problem;
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " tasks sharing "
       << first.plant->numParams() << " design parameters)\n";
@@ -69,9 +69,9 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
   for (int c = 0; c < 2; ++c) {
     problem.combination = c == 0 ? TaskCombination::kWeightedSum : TaskCombination::kWorstCase;
     study::ProgramReport& r = reports[c];
-    r = study::solve(problem, options, starts[c] ? &*starts[c] : nullptr);
+    r = solveOrRefine(problem, options, starts[c] ? &*starts[c] : nullptr, a);
     out << toString(problem.combination) << (c == 0 ? "      " : "    ") << r.solver.message << ", "
-        << r.solver.iterations << " iterations in " << r.solver.wall_time << " s" << startNote(r.start) << "\n";
+        << r.solver.iterations << " iterations in " << r.solver.wall_time << " s" << startNote(r) << "\n";
     if (r.params.size()) out << "  design      " << design(first, r.params) << "\n";
     for (size_t k = 0; k < r.tasks.size(); ++k) {
       const study::TaskReport& t = r.tasks[k];
@@ -83,6 +83,7 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
       const int written = writeTaskFiles(t.report, a.out + "/" + toString(problem.combination) + "/" + t.name, a.plot);
       if (written != kSolved) code = written;
     }
+    out << refinementNote(r);
     if (r.solver.status == SolverStatus::kInterrupted) return kInterrupted;
     if (!r.solver.converged()) code = kSolverFailed;
     else if (!r.verified() && code == kSolved) code = kVerificationFailed;

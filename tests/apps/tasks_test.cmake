@@ -87,6 +87,16 @@ expect_in("${err}" "is not a solution of 'hopper_jump'")
 run(2 ${COOPT} solve hopper_jump --init ${WORK}/nosuch.json --out ${WORK}/hopper_bad)
 expect_in("${err}" "nosuch.json: cannot be read")
 
+# --refine refines each phase's own mesh (hopper_jump's constant forces are exact on its
+# first mesh: one solve, every estimate far below 1e-6); with --init, or a mesh, it is refused.
+run(0 ${COOPT} solve hopper_jump --refine 1e-6 --out ${WORK}/hopper_refine)
+expect_in("${out}" "  push       refined: 1 solves, intervals 10 to 10")
+expect_in("${out}" "objective     -0.743569874 (the phases' objectives summed)")
+run(2 ${COOPT} solve hopper_jump --refine 1e-6 --init ${WORK}/hopper/solution.json --out ${WORK}/hopper_bad)
+expect_in("${err}" "not supported for it yet: --init with --refine")
+run(2 ${COOPT} solve hopper_jump --mesh 0,0.5,1 --out ${WORK}/hopper_bad)
+expect_in("${err}" "not supported for it yet: meshes")
+
 # The front of one task against the others (cart_sprint_cruise, 0.5 s): a table and pareto.csv,
 # from the cruise's largest effort (the sprint's best motor) to its least (its own best).
 run(0 ${COOPT} pareto cart_sprint_cruise --objectives sprint,cruise --points 3 --out ${WORK}/front)

@@ -101,6 +101,41 @@ TEST(MeshRefinement, PutsKnotsOnTheCartsSwitchAndMeetsTheClosedForm) {
   }
 }
 
+// Two carts sharing their mass, 1 m and 1.5 m moves, refined together: each task on its own
+// mesh gets knots on its own switch, and each meets the continuous closed form t*(d) =
+// 2 sqrt(d m_lo / F) (mass_rail.h) at the lightest cart, as the single cart does above.
+TEST(MeshRefinement, EachTaskOfAProgramIsRefinedOnItsOwnMeshToItsClosedForm) {
+  CoDesignProblem carts;
+  carts.name = "carts";
+  for (double distance : {1.0, 1.5}) {
+    TrajectoryProblem rail = mass_rail::makeProblem();
+    rail.final.b(0) = distance;
+    rail.defaults.knots = 20;
+    carts.tasks.push_back({distance == 1.0 ? "short" : "long", rail, 1.0});
+  }
+  SolveOptions options;
+  options.ipopt.tolerance = 1e-10;
+  options.ipopt.bound_relax_factor = 0.0;
+  RefinementOptions r;
+  r.tolerance = 1e-9;
+  const ProgramReport s = refineMesh(carts, options, r);
+  ASSERT_TRUE(s.good()) << s.solver.message;
+  EXPECT_NEAR(s.params(0), mass_rail::kMassLo, 1e-9);
+  for (const TaskReport& t : s.tasks) {
+    const double distance = t.name == "short" ? 1.0 : 1.5;
+    const double exact = 2.0 * std::sqrt(distance * mass_rail::kMassLo / mass_rail::kMaxForce);
+    EXPECT_TRUE(meetsTolerance(t.report, r.tolerance)) << t.name;
+    ASSERT_GE(t.report.refinement.size(), 2u) << t.name;
+    EXPECT_GT(t.report.refinement.front().objective - exact, 1e-4) << t.name;  // the uniform mesh's ramp
+    EXPECT_LT(std::abs(t.report.solver.objective - exact), 1e-8) << t.name;
+    double nearest = 1.0;
+    for (int k = 0; k < t.report.trajectory.numKnots(); ++k)
+      nearest = std::min(nearest, std::abs(t.report.trajectory.t(k) - exact / 2));
+    EXPECT_LT(nearest, 1e-6) << t.name << ": no knot on its switch";
+    EXPECT_TRUE(t.report.refinement.back().warm_started) << t.name;
+  }
+}
+
 // The floor's arc begins at t_j = pi sqrt(c / (2 g)) (brachistochrone_floor.h): the refined
 // mesh has a knot within 1e-3 s of it, and t_f meets the closed form to 1e-7 relative.
 TEST(MeshRefinement, PutsAKnotWhereThePathConstraintBecomesActive) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <optional>
 #include <string>
 
 namespace coopt::study {
@@ -118,84 +119,132 @@ std::string shortfall(const SolveReport& report, double tolerance) {
 
 namespace {
 
-// A warm pass solved again from the guess when it left the branch (study::solve itself
+// A warm pass solved again from the guesses when it left the branch (study::solve itself
 // falls back when it fails); the lower converged objective is kept.
-SolveReport solvePass(const SolveSetup& pass, const RefinementOptions& options, double previous_objective,
-                      RefinementPass& record) {
-  SolveReport report = solve(pass);
-  record.wall_time = report.solver.wall_time + report.start.warm_wall_time;
-  record.restarted = report.start.fell_back;
-  if (!record.warm_started || report.start.fell_back) return report;
+ProgramReport solvePass(const CoDesignProblem& pass, const SolveOptions& options, const ProgramStart* start,
+                        const RefinementOptions& refine, double previous_objective, double& wall_time, bool& restarted) {
+  ProgramReport report = solve(pass, options, start);
+  wall_time = report.solver.wall_time + report.start.warm_wall_time;
+  restarted = report.start.fell_back;
+  if (!start || report.start.fell_back) return report;
   const double move = std::abs(report.solver.objective - previous_objective);
-  if (report.solver.converged() && move <= options.branch_jump * std::max(std::abs(previous_objective), 1e-12))
+  if (report.solver.converged() && move <= refine.branch_jump * std::max(std::abs(previous_objective), 1e-12))
     return report;
   if (report.solver.status == SolverStatus::kInterrupted) return report;
-  SolveSetup cold = pass;
-  cold.options.warm_start.reset();
-  cold.options.warm_multipliers.reset();
-  SolveReport again = solve(cold);
-  record.restarted = true;
-  record.wall_time += again.solver.wall_time;
+  ProgramReport again = solve(pass, options, nullptr);
+  restarted = true;
+  wall_time += again.solver.wall_time;
   if (again.solver.converged() && (!report.solver.converged() || again.solver.objective < report.solver.objective))
     return again;
   return report;
 }
 
+// A task's record of a pass, and the knots its switches and junctions ask for.
+RefinementPass recordOf(const TrajectoryProblem& problem, const SolveReport& report, const RefinementOptions& options) {
+  RefinementPass record;
+  record.tolerance = options.tolerance;
+  record.intervals = report.options.knots - 1;
+  record.worst = report.residual.max;
+  record.sum = report.residual.sum;
+  record.headline_error = report.headline_error;
+  record.objective = report.solver.objective;
+  record.iterations = report.solver.iterations;
+  record.status = report.solver.status;
+  if (report.hasIterate() && (options.place_switch_knots || options.place_junction_knots)) {
+    const CollocatedTrajectory solution(problem.plant, report.options.transcription, report.trajectory);
+    if (options.place_switch_knots)
+      record.switches = bangBangSwitches(solution, problem.input_bounds, options.switch_detection);
+    if (options.place_junction_knots)
+      record.junctions = constraintJunctions(solution, problem, options.junction_detection);
+  }
+  return record;
+}
+
+// The task's next mesh from its pass: split where the estimate is high, knots at its
+// junctions and switches.
+std::vector<double> nextMesh(const CollocationOptions& c, const SolveReport& report, const RefinementPass& record,
+                             const RefinementOptions& options) {
+  const double duration = report.trajectory.duration();
+  std::vector<double> next = refinedMesh(c.mesh.empty() ? uniformMesh(c.knots) : c.mesh, report.residual.per_interval,
+                                         options.tolerance, residualOrder(c.transcription), options.max_split);
+  std::vector<KnotTarget> targets = junctionTargets(record.junctions, options.junction_shrink);
+  for (const KnotTarget& t : switchTargets(record.switches, duration, options.tolerance, options.switch_shrink))
+    targets.push_back(t);  // last: a switch's bracket wins over a junction's near it
+  return meshWithKnotsAt(next, targets, duration);
+}
+
+bool taskMet(const SolveReport& report, const RefinementPass& record, double tolerance) {
+  return report.residual.max <= tolerance && switchesResolved(record.switches, report.trajectory.duration(), tolerance);
+}
+
 }  // namespace
 
-SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options) {
-  if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
+ProgramReport refineMesh(const CoDesignProblem& problem, const SolveOptions& options, const RefinementOptions& refine) {
+  if (!(refine.tolerance > 0.0) || !std::isfinite(refine.tolerance))
     throw std::invalid_argument("the refinement tolerance must be a positive number (got " +
-                                std::to_string(options.tolerance) + ")");
-  if (options.max_passes < 1 || options.max_intervals < 1 || options.max_split < 2)
+                                std::to_string(refine.tolerance) + ")");
+  if (refine.max_passes < 1 || refine.max_intervals < 1 || refine.max_split < 2)
     throw std::invalid_argument("the refinement limits must be at least 1 pass, 1 interval and a split in 2");
-  CollocationOptions c = collocationOf(setup.problem, setup.options);
-  const int knots = meshKnots(c, setup.problem.defaults.knots);  // the first pass: the setup's mesh, uniform if none
-  c.knots = c.mesh.empty() ? knots : 0;
-  std::vector<RefinementPass> passes;
-  SolveReport report;
-  SolveSetup pass = setup;
-  while (true) {
-    pass.options.collocation = c;
-    RefinementPass record;
-    record.tolerance = options.tolerance;
-    record.warm_started = !passes.empty();
-    report = solvePass(pass, options, passes.empty() ? 0.0 : passes.back().objective, record);
-    record.intervals = report.options.knots - 1;
-    record.worst = report.residual.max;
-    record.sum = report.residual.sum;
-    record.headline_error = report.headline_error;
-    record.objective = report.solver.objective;
-    record.iterations = report.solver.iterations;
-    record.status = report.solver.status;
-    if (report.hasIterate() && (options.place_switch_knots || options.place_junction_knots)) {
-      const CollocatedTrajectory solution(setup.problem.plant, report.options.transcription, report.trajectory);
-      if (options.place_switch_knots)
-        record.switches = bangBangSwitches(solution, setup.problem.input_bounds, options.switch_detection);
-      if (options.place_junction_knots)
-        record.junctions = constraintJunctions(solution, setup.problem, options.junction_detection);
-    }
-    passes.push_back(record);
-    const double duration = report.trajectory.duration();
-    if (!report.solver.converged() || static_cast<int>(passes.size()) >= options.max_passes) break;
-    const bool residual_met = report.residual.max <= options.tolerance;
-    if (residual_met && switchesResolved(record.switches, duration, options.tolerance)) break;
-    std::vector<double> next = refinedMesh(c.mesh.empty() ? uniformMesh(c.knots) : c.mesh, report.residual.per_interval,
-                                           options.tolerance, residualOrder(c.transcription), options.max_split);
-    std::vector<KnotTarget> targets = junctionTargets(record.junctions, options.junction_shrink);
-    for (const KnotTarget& t : switchTargets(record.switches, duration, options.tolerance, options.switch_shrink))
-      targets.push_back(t);  // last: a switch's bracket wins over a junction's near it
-    next = meshWithKnotsAt(next, targets, duration);
-    if (static_cast<int>(next.size()) - 1 > options.max_intervals) break;
-    c.mesh = std::move(next);
-    c.knots = 0;
-    pass = setup;
-    pass.options.warm_start = report.trajectory;  // resampled onto the new mesh
-    pass.options.warm_start_kind = WarmStartKind::kNearbyOptimum;
-    pass.options.warm_multipliers = report.multipliers;  // of the mesh before: carried to this one
+  // Each task's mesh is its own: its first is the options' or its defaults' (uniform if none).
+  CoDesignProblem pass = problem;
+  for (Task& task : pass.tasks) {
+    CollocationOptions c = collocationOf(task.problem, options);
+    c.knots = meshKnots(c, task.problem.defaults.knots);  // a problem's defaults name their knots
+    task.problem.defaults = c;
   }
-  report.refinement = std::move(passes);
+  SolveOptions pass_options = options;
+  pass_options.collocation.reset();
+  std::vector<std::vector<RefinementPass>> passes(problem.tasks.size());
+  ProgramReport report;
+  std::optional<ProgramStart> start;
+  double previous_objective = 0.0;
+  for (int n = 1;; ++n) {
+    double wall_time = 0.0;
+    bool restarted = false;
+    report = solvePass(pass, pass_options, start ? &*start : nullptr, refine, previous_objective, wall_time, restarted);
+    previous_objective = report.solver.objective;
+    bool met = true;
+    std::vector<RefinementPass> records;
+    for (size_t k = 0; k < report.tasks.size(); ++k) {
+      RefinementPass record = recordOf(problem.tasks[k].problem, report.tasks[k].report, refine);
+      record.warm_started = start.has_value();
+      record.wall_time = wall_time;
+      record.restarted = restarted;
+      record.iterations = report.solver.iterations;
+      met = met && taskMet(report.tasks[k].report, record, refine.tolerance);
+      records.push_back(record);
+      passes[k].push_back(record);
+    }
+    if (!report.solver.converged() || n >= refine.max_passes || met) break;
+    std::vector<std::vector<double>> meshes;
+    bool too_many = false;
+    for (size_t k = 0; k < report.tasks.size(); ++k) {
+      const CollocationOptions& c = pass.tasks[k].problem.defaults;
+      meshes.push_back(taskMet(report.tasks[k].report, records[k], refine.tolerance)
+                           ? (c.mesh.empty() ? uniformMesh(c.knots) : c.mesh)
+                           : nextMesh(c, report.tasks[k].report, records[k], refine));
+      too_many = too_many || static_cast<int>(meshes.back().size()) - 1 > refine.max_intervals;
+    }
+    if (too_many) break;
+    start = ProgramStart{};  // each task from its solution, with its multipliers carried to its new mesh
+    for (size_t k = 0; k < report.tasks.size(); ++k) {
+      pass.tasks[k].problem.defaults.knots = static_cast<int>(meshes[k].size());
+      pass.tasks[k].problem.defaults.mesh = std::move(meshes[k]);
+      start->tasks.push_back({report.tasks[k].report.trajectory, report.tasks[k].report.multipliers});
+    }
+    for (const LinkCheck& l : report.links) start->link_multipliers.push_back(l.multipliers);
+  }
+  for (size_t k = 0; k < report.tasks.size(); ++k) report.tasks[k].report.refinement = std::move(passes[k]);
   return report;
+}
+
+SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options) {
+  ProgramReport program = refineMesh(onePhase(setup.problem), setup.options, options);
+  SolveReport r = std::move(program.tasks.front().report);
+  r.start = program.start;
+  r.derivatives_at_start = std::move(program.derivatives_at_start);
+  r.derivatives_at_solution = std::move(program.derivatives_at_solution);
+  return r;
 }
 
 }  // namespace coopt::study

@@ -53,11 +53,35 @@ LinkCheck checkLink(const PhaseLink& link, const SolveReport& before, const Solv
   return check;
 }
 
-// The program's multipliers from each task's and each link's own (a saved program's): every
-// task's must index its own layout here, every link's fit its rows; nullopt otherwise. A
+// A phase's multipliers from a nearby optimum's: as they are on its own layout, carried to
+// this mesh from another mesh of the same transcription (coopt/multiplier_places.h), or none.
+std::optional<NlpMultipliers> phaseMultipliers(const TrajectoryProblem& problem, const PhaseCollocation& phase,
+                                               const SolutionMultipliers& given, bool& mapped) {
+  mapped = false;
+  const NlpLayout layout{problem.name, phase.numVariables(), phase.numConstraints(), phase.options()};
+  if (sameLayout(given.layout, layout))
+    return given.values.fits(layout.variables, layout.constraints) ? std::optional<NlpMultipliers>(given.values)
+                                                                    : std::nullopt;
+  if (!sameTranscription(given.layout, layout)) return std::nullopt;
+  try {  // the layout they index (a saved file's: it may not be this problem's at all)
+    const PhaseCollocation from(problem, given.layout.collocation);
+    if (from.numVariables() != given.layout.variables || from.numConstraints() != given.layout.constraints)
+      return std::nullopt;
+    std::optional<NlpMultipliers> m = mapMultipliers(from.multiplierPlaces(), given.values, phase.multiplierPlaces());
+    mapped = m.has_value();
+    return m;
+  } catch (const std::exception&) {  // no such layout here: the duals start as Ipopt's own
+    return std::nullopt;
+  }
+}
+
+// The program's multipliers from each task's and each link's own (a saved program's, or a
+// coarser mesh's): every task's must index its own layout here or be carried to it, every
+// link's fit its rows; nullopt otherwise. A
 // design column's bound multipliers are the first task's (each task holds the program's).
 std::optional<NlpMultipliers> assembledMultipliers(const CoDesignProblem& problem, DesignCollocation& nlp,
-                                                   const ProgramStart& start) {
+                                                   const ProgramStart& start, bool& mapped) {
+  mapped = false;
   // The worst case's rows' multipliers are saved nowhere, and its saved tasks are re-solved
   // at the shared design (TaskReport::resolved_at_design): their duals are another NLP's.
   if (start.link_multipliers.size() != problem.links.size() || problem.combination == TaskCombination::kWorstCase)
@@ -67,14 +91,16 @@ std::optional<NlpMultipliers> assembledMultipliers(const CoDesignProblem& proble
   for (int k = nlp.numTasks() - 1; k >= 0; --k) {  // the first task's design columns last: kept
     const PhaseCollocation& phase = nlp.task(k);
     const std::optional<SolutionMultipliers>& given = start.tasks[k].multipliers;
-    const NlpLayout layout{problem.tasks[k].problem.name, phase.numVariables(), phase.numConstraints(), phase.options()};
-    if (!given || !sameLayout(given->layout, layout) || !given->values.fits(layout.variables, layout.constraints))
-      return std::nullopt;
-    m.constraints.segment(nlp.firstTaskRow(k), phase.numConstraints()) = given->values.constraints;
+    bool carried = false;
+    const std::optional<NlpMultipliers> own =
+        given ? phaseMultipliers(problem.tasks[k].problem, phase, *given, carried) : std::nullopt;
+    if (!own) return std::nullopt;
+    mapped = mapped || carried;
+    m.constraints.segment(nlp.firstTaskRow(k), phase.numConstraints()) = own->constraints;
     const std::vector<int>& columns = nlp.taskColumns(k);
     for (size_t c = 0; c < columns.size(); ++c) {
-      m.lower(columns[c]) = given->values.lower(c);
-      m.upper(columns[c]) = given->values.upper(c);
+      m.lower(columns[c]) = own->lower(c);
+      m.upper(columns[c]) = own->upper(c);
     }
   }
   for (size_t l = 0; l < problem.links.size(); ++l) {
@@ -103,10 +129,12 @@ const NlpMultipliers* placeStart(const CoDesignProblem& problem, DesignCollocati
     r.start.with_multipliers = duals;
     return duals ? &start->multipliers : nullptr;
   }
-  if (start && start->z.size() == 0 && static_cast<int>(start->tasks.size()) == nlp.numTasks() && nlp.numTasks() > 1) {
+  if (start && start->z.size() == 0 && static_cast<int>(start->tasks.size()) == nlp.numTasks()) {
     for (int k = 0; k < nlp.numTasks(); ++k) nlp.task(k).setInitialGuess(start->tasks[k].trajectory);
     r.start.warm = r.start.near_optimum = true;
-    mapped = assembledMultipliers(problem, nlp, *start);
+    bool carried = false;
+    mapped = assembledMultipliers(problem, nlp, *start, carried);
+    r.start.multipliers_mapped = carried;
     r.start.with_multipliers = mapped.has_value();
     r.start.multipliers_unused = !mapped && std::any_of(start->tasks.begin(), start->tasks.end(),
                                                         [](const WarmPoint& w) { return w.multipliers.has_value(); });
@@ -124,19 +152,11 @@ const NlpMultipliers* placeStart(const CoDesignProblem& problem, DesignCollocati
   r.start.near_optimum = near;
   if (!options.warm_multipliers) return nullptr;
   const NlpMultipliers* duals = nullptr;
-  const SolutionMultipliers& given = *options.warm_multipliers;
-  const NlpLayout layout{single.name, nlp.numVariables(), nlp.numConstraints(), phase.options()};
-  if (near && sameLayout(given.layout, layout) && given.values.fits(layout.variables, layout.constraints)) {
-    duals = &given.values;
-  } else if (near && sameTranscription(given.layout, layout)) {
-    try {  // the layout they index (a saved file's: it may not be this problem's at all)
-      const PhaseCollocation from(single, given.layout.collocation);
-      if (from.numVariables() == given.layout.variables && from.numConstraints() == given.layout.constraints)
-        mapped = mapMultipliers(from.multiplierPlaces(), given.values, phase.multiplierPlaces());
-    } catch (const std::exception&) {  // no such layout here: the duals start as Ipopt's own
-    }
+  if (near) {
+    bool carried = false;
+    mapped = phaseMultipliers(single, phase, *options.warm_multipliers, carried);
     if (mapped) duals = &*mapped;
-    r.start.multipliers_mapped = mapped.has_value();
+    r.start.multipliers_mapped = carried;
   }
   r.start.with_multipliers = duals != nullptr;
   r.start.multipliers_unused = duals == nullptr;

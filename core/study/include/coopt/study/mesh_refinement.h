@@ -118,6 +118,13 @@ std::vector<double> uniformMesh(int knots);
 /// `refinement` listing every pass. Throws std::invalid_argument for a tolerance <= 0 or a
 /// limit below 1 (and as solve() does).
 SolveReport refineMesh(const SolveSetup& setup, const RefinementOptions& options);
+/// The same for a program of several tasks or phases, each on its own mesh: every pass solves
+/// the program, then refines the mesh of each task not yet within the tolerance, and the next
+/// pass starts from every task's solution with its multipliers carried to its new mesh (and
+/// the links' as they are). It stops when every task meets the tolerance; each task's report
+/// lists its passes (their iterations and seconds are the program's). A single problem's
+/// refinement is its one-phase program's.
+ProgramReport refineMesh(const CoDesignProblem& problem, const SolveOptions& options, const RefinementOptions& refine);
 
 /// True when every interval of the report meets the tolerance, and the switches of its last
 /// refinement pass, if any, are resolved.
