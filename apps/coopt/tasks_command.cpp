@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coopt/io/program_solution_reader.h"
+#include "coopt/io/solve_request.h"
 #include "coopt/io/tasks_file.h"
 #include "coopt/study/price_of_sharing.h"
 #include "coopt/study/solve.h"
@@ -89,7 +90,9 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
     else if (!r.verified() && code == kSolved) code = kVerificationFailed;
   }
   // The price of sharing: each task alone, at its own best design.
-  const std::vector<study::SharingPrice> prices = study::priceOfSharing(problem, reports[0], options);
+  const study::RefinementOptions refinement = io::refinementOf(a);  // with --refine, each task alone refined too
+  const std::vector<study::SharingPrice> prices =
+      study::priceOfSharing(problem, reports[0], options, a.refine > 0.0 ? &refinement : nullptr);
   out << "price of sharing (each task's objective at the shared design minus at its own best, "
       << "each task solved alone):\n";
   for (size_t k = 0; k < prices.size(); ++k) {

@@ -15,10 +15,11 @@ TrajectoryProblem withFixedDesign(TrajectoryProblem problem, const Eigen::Vector
 }
 
 std::vector<SharingPrice> priceOfSharing(const CoDesignProblem& problem, const ProgramReport& shared,
-                                         const SolveOptions& options) {
+                                         const SolveOptions& options, const RefinementOptions* refine) {
   std::vector<SharingPrice> prices;
   for (size_t k = 0; k < problem.tasks.size(); ++k) {
-    const SolveReport alone = solve(problem.tasks[k].problem, options);
+    const SolveReport alone = refine ? refineMesh(SolveSetup{problem.tasks[k].problem, options}, *refine)
+                                     : solve(problem.tasks[k].problem, options);
     SharingPrice p;
     p.task = problem.tasks[k].name;
     p.shared = k < shared.tasks.size() ? shared.tasks[k].report.solver.objective : 0.0;

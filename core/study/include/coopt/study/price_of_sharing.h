@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "coopt/co_design_problem.h"
+#include "coopt/study/mesh_refinement.h"
 #include "coopt/study/program_report.h"
 #include "coopt/study/solve.h"
 
@@ -26,9 +27,11 @@ struct SharingPrice {
   double price() const { return shared - own; }
 };
 
-/// Each task solved alone from its own guess (study::solve), against its share of `shared`.
+/// Each task solved alone from its own guess (study::solve), against its share of `shared`;
+/// with `refine`, each refined alone as the shared solve was (study::refineMesh), so that
+/// both sides of a price are on meshes of the same accuracy.
 std::vector<SharingPrice> priceOfSharing(const CoDesignProblem& problem, const ProgramReport& shared,
-                                         const SolveOptions& options = {});
+                                         const SolveOptions& options = {}, const RefinementOptions* refine = nullptr);
 
 /// The problem with its design fixed at `params` (bounds value:value): a task's objective at
 /// another design, re-solved.
