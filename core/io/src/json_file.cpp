@@ -39,4 +39,11 @@ nlohmann::json parsedJson(const std::string& text, const std::string& path) {
   return j;
 }
 
+void refuse(const std::string& path, const std::string& what) { throw std::invalid_argument(path + ": " + what); }
+
+const nlohmann::json& field(const nlohmann::json& j, const char* name, const std::string& path) {
+  if (!j.is_object() || !j.contains(name)) refuse(path, std::string("no field \"") + name + "\"");
+  return j.at(name);
+}
+
 }  // namespace coopt::io::detail

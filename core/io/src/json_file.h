@@ -12,5 +12,9 @@ namespace coopt::io::detail {
 std::string fileText(const std::string& path);
 /// text as JSON; "PATH: is not JSON (line L, column C)" if it is not.
 nlohmann::json parsedJson(const std::string& text, const std::string& path);
+/// Throws std::invalid_argument "PATH: WHAT".
+[[noreturn]] void refuse(const std::string& path, const std::string& what);
+/// j's field `name`; "PATH: no field "NAME"" if j is no object or has none.
+const nlohmann::json& field(const nlohmann::json& j, const char* name, const std::string& path);
 
 }  // namespace coopt::io::detail

@@ -9,15 +9,8 @@ namespace coopt::io {
 namespace {
 
 using nlohmann::json;
-
-[[noreturn]] void refuse(const std::string& source, const std::string& what) {
-  throw std::invalid_argument(source + ": " + what);
-}
-
-const json& member(const json& j, const char* name, const std::string& source) {
-  if (!j.is_object() || !j.contains(name)) refuse(source, std::string("no field \"") + name + "\"");
-  return j.at(name);
-}
+using detail::refuse;
+const auto& member = detail::field;
 
 // The sections of the file's solve of `problem`: its phases, or its combination's tasks.
 const json& sectionsOf(const json& doc, const CoDesignProblem& problem, const std::string& source) {

@@ -13,15 +13,8 @@ namespace coopt::io {
 namespace {
 
 using nlohmann::json;
-
-[[noreturn]] void refuse(const std::string& path, const std::string& what) {
-  throw std::invalid_argument(path + ": " + what);
-}
-
-const json& field(const json& j, const char* name, const std::string& path) {
-  if (!j.is_object() || !j.contains(name)) refuse(path, std::string("no field \"") + name + "\"");
-  return j.at(name);
-}
+using detail::field;
+using detail::refuse;
 
 double number(const json& v, const std::string& what, const std::string& path) {
   if (!v.is_number()) refuse(path, what + " is not a number");
