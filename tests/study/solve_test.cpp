@@ -235,6 +235,33 @@ TEST(OneSolvePath, ASingleProblemIsReportedAsItsOnePhaseProgram) {
   EXPECT_EQ(program.params, alone.trajectory.p);
 }
 
+// A program constraint's value and multiplier are reported by name: the cart must stop at
+// q(t_f) = 2 m/kg m (tests/core/design_collocation_test.cpp has the closed form): active,
+// value 0, multiplier -t*/(2 d) with d = 1 m.
+struct StopAtTwiceTheMass {
+  static constexpr int kArguments = 2, kOutputs = 1;
+  template <typename T>
+  void operator()(const T* v, T* c) const {
+    c[0] = v[0] - 2.0 * v[1];
+  }
+};
+
+TEST(OneSolvePath, AProgramConstraintIsReportedByName) {
+  TrajectoryProblem rail = mass_rail::makeProblem();
+  rail.final = LinearKnotConstraint{Eigen::RowVector2d(0.0, 1.0), Eigen::VectorXd::Zero(1)};
+  CoDesignProblem program = onePhase(rail);
+  program.constraints.push_back(makeProgramConstraint(
+      "stop", StopAtTwiceTheMass{},
+      {ProgramVariable::state("mass_rail", "q", kLastKnot), ProgramVariable::design("mass")}, Eigen::VectorXd::Zero(1),
+      Eigen::VectorXd::Zero(1)));
+  const ProgramReport r = solve(program);
+  ASSERT_TRUE(r.solver.converged()) << r.solver.message;
+  ASSERT_EQ(r.program_constraints.size(), 1u);
+  EXPECT_EQ(r.program_constraints[0].name, "stop");
+  EXPECT_NEAR(r.program_constraints[0].value(0), 0.0, 1e-8);
+  EXPECT_NEAR(r.program_constraints[0].multipliers(0), -r.solver.objective / 2.0, 1e-5);
+}
+
 TEST(OneSolvePath, APhasedProgramRefusesOneTrajectoryAsItsWarmStart) {
   CoDesignProblem two = onePhase(mass_rail::makeProblem());
   two.tasks.push_back({"again", mass_rail::makeProblem(), 1.0});

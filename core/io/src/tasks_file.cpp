@@ -35,6 +35,13 @@ json solveOf(const study::ProgramReport& r, const char* section) {
     tasks.push_back(std::move(section_doc));
   }
   out[section] = std::move(tasks);
+  if (!r.program_constraints.empty()) {  // by name: each output's value and multiplier
+    json constraints = json::object();
+    for (const study::ProgramConstraintReport& c : r.program_constraints)
+      constraints[c.name] = {{"value", std::vector<double>(c.value.data(), c.value.data() + c.value.size())},
+                             {"multipliers", std::vector<double>(c.multipliers.data(), c.multipliers.data() + c.multipliers.size())}};
+    out["program_constraints"] = std::move(constraints);
+  }
   return out;
 }
 

@@ -205,6 +205,14 @@ ProgramReport solveOnce(const CoDesignProblem& problem, const SolveOptions& opti
       r.links.back().multipliers = nlp.binding(problem.links[l].name).multipliers(result.constraint_multipliers);
     }
   if (problem.phased() && iterated) r.chain = replayThroughLinks(problem, r.tasks, r.params, options.verification);
+  if (iterated && !problem.constraints.empty()) {
+    Eigen::VectorXd g(nlp.numConstraints());
+    if (!nlp.constraints(result.z.data(), g.data())) g.setConstant(std::numeric_limits<double>::quiet_NaN());
+    for (const ProgramConstraint& c : problem.constraints) {
+      const ConstraintBinding& b = nlp.binding(c.name);
+      r.program_constraints.push_back({c.name, b.multipliers(g), b.multipliers(result.constraint_multipliers)});
+    }
+  }
   return r;
 }
 

@@ -9,6 +9,9 @@
 //            "iterations", "objective", "design", "tasks": [{"name", ...}]}},
 //            "price_of_sharing": {NAME: {"own", "own_design", "own_verified", "shared"}}}
 //
+// With program constraints (coopt/program_constraint.h), each solve also holds
+// "program_constraints": {NAME: {"value": [...], "multipliers": [...]}}.
+//
 // Written like solution.json (atomic_file.h): only when every solve is good; otherwise as
 // DIR/failed.json, so that an earlier good file stays.
 #pragma once

@@ -67,6 +67,13 @@ struct ChainedReplay {
   bool passed() const { return deviation <= tolerance; }
 };
 
+/// A ProgramConstraint (coopt/program_constraint.h) at the returned point, by name.
+struct ProgramConstraintReport {
+  std::string name;
+  Eigen::VectorXd value;        ///< each output's value
+  Eigen::VectorXd multipliers;  ///< each output's multiplier (the solver's signs: -dJ*/d(bound) when active)
+};
+
 struct ProgramReport {
   std::string name;
   TaskCombination combination = TaskCombination::kWeightedSum;
@@ -75,6 +82,8 @@ struct ProgramReport {
   std::vector<TaskReport> tasks;  ///< or the phases, in time order
   std::vector<LinkCheck> links;   ///< phases: one per link
   std::vector<ChainedReplay> chain;  ///< phases: one per phase after the first
+  /// Each program constraint, in the problem's order; empty before an iterate.
+  std::vector<ProgramConstraintReport> program_constraints;
   /// The program's last iterate and its multipliers (a ProgramStart for a nearby solve of
   /// the same program); empty before an iterate.
   Eigen::VectorXd z;
