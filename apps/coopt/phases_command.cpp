@@ -59,15 +59,22 @@ int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options
                   c.phase.c_str(), c.deviation, c.tolerance, c.start_change, c.passed() ? "PASSED" : "FAILED");
     out << line;
   }
+  // A refinement that stopped short of its tolerance is a failure, however good its last solve.
+  const std::string shortfall = refinementShortfall(r, args.refine);
+  if (!shortfall.empty()) {
+    std::cerr << "coopt: " << shortfall << "; " << directory << "/solution.json left unchanged\n";
+    code = kSolverFailed;
+  }
+  const bool good = r.good() && shortfall.empty();
   try {  // one file with a section per phase, beside each phase's own folder
-    io::writeMultiTaskFile(io::phasesDocument(r), r.good(), directory);
+    io::writeMultiTaskFile(io::phasesDocument(r), good, directory);
   } catch (const std::runtime_error& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     code = kSolverFailed;
   }
-  out << "solutions     " << directory << (r.good() ? "/solution.json" : "/failed.json") << " (a section per phase), and "
+  out << "solutions     " << directory << (good ? "/solution.json" : "/failed.json") << " (a section per phase), and "
       << directory << "/PHASE/\n";
-  if (plot && r.good() && code == kSolved && runPlot(directory) != 0) {  // the phases side by side
+  if (plot && good && code == kSolved && runPlot(directory) != 0) {  // the phases side by side
     std::cerr << "coopt: the figure of the phases in " << directory << " failed\n";
     code = kPlotFailed;
   }

@@ -36,6 +36,12 @@ study::ProgramReport solveOrRefine(const CoDesignProblem& problem, const study::
   return study::refineMesh(problem, options, io::refinementOf(a));
 }
 
+std::string refinementShortfall(const study::ProgramReport& r, double tolerance) {
+  for (const study::TaskReport& t : r.tasks)
+    if (study::stoppedShort(t.report, tolerance)) return "task " + t.name + ": " + study::shortfall(t.report, tolerance);
+  return "";
+}
+
 std::string refinementNote(const study::ProgramReport& r) {
   std::string text;
   for (const study::TaskReport& t : r.tasks) {

@@ -25,6 +25,10 @@ void prepareTasks(const MultiTaskEntry& entry, const SolveArgs& args, CoDesignPr
 study::ProgramReport solveOrRefine(const CoDesignProblem& problem, const study::SolveOptions& options,
                                    const study::ProgramStart* start, const SolveArgs& args);
 
+/// What a refinement to `tolerance` (0: none) left unmet in the first task that stopped short
+/// of it (study::shortfall, named by its task); empty if none did.
+std::string refinementShortfall(const study::ProgramReport& report, double tolerance);
+
 /// One line per task that was refined: its solves, first and last intervals, largest estimate.
 std::string refinementNote(const study::ProgramReport& report);
 

@@ -66,6 +66,7 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " tasks sharing "
       << first.plant->numParams() << " design parameters)\n";
   int code = kSolved;
+  bool short_of_tolerance = false;  // a refinement stopped at its limit: no solution.json
   study::ProgramReport reports[2];
   for (int c = 0; c < 2; ++c) {
     problem.combination = c == 0 ? TaskCombination::kWeightedSum : TaskCombination::kWorstCase;
@@ -86,6 +87,11 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
     }
     out << refinementNote(r);
     if (r.solver.status == SolverStatus::kInterrupted) return kInterrupted;
+    if (const std::string shortfall = refinementShortfall(r, a.refine); !shortfall.empty()) {
+      std::cerr << "coopt: " << toString(problem.combination) << ", " << shortfall << "\n";
+      short_of_tolerance = true;
+      code = kSolverFailed;
+    }
     if (!r.solver.converged()) code = kSolverFailed;
     else if (!r.verified() && code == kSolved) code = kVerificationFailed;
   }
@@ -105,7 +111,7 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
         << shown(own, worst_case) << " (" << signedShown(own, worst_case - p.own) << ")\n";
   }
   // One file with a section per task and combination, beside each task's own folder.
-  bool all_good = reports[0].good() && reports[1].good();
+  bool all_good = reports[0].good() && reports[1].good() && !short_of_tolerance;
   for (const study::SharingPrice& p : prices) all_good = all_good && p.own_good;
   try {
     io::writeMultiTaskFile(io::tasksDocument({reports[0], reports[1]}, prices), all_good, a.out);

@@ -92,6 +92,13 @@ expect_in("${err}" "nosuch.json: cannot be read")
 run(0 ${COOPT} solve hopper_jump --refine 1e-6 --out ${WORK}/hopper_refine)
 expect_in("${out}" "  push       refined: 1 solves, intervals 10 to 10")
 expect_in("${out}" "objective     -0.743569874 (the phases' objectives summed)")
+# A refinement that stops at its limit short of the tolerance fails (exit 1), naming the phase
+# and what is unmet, and writes failed.json, not solution.json.
+run(1 ${COOPT} solve hopper_jump --refine 1e-20 --refine-max-iter 1 --out ${WORK}/hopper_short)
+expect_in("${err}" "task push: the refinement stopped at its limit (1 solves, 10 intervals)")
+if(EXISTS ${WORK}/hopper_short/solution.json OR NOT EXISTS ${WORK}/hopper_short/failed.json)
+  message(FATAL_ERROR "a refinement stopped short wrote solution.json, or no failed.json")
+endif()
 run(2 ${COOPT} solve hopper_jump --refine 1e-6 --init ${WORK}/hopper/solution.json --out ${WORK}/hopper_bad)
 expect_in("${err}" "not supported for it yet: --init with --refine")
 run(2 ${COOPT} solve hopper_jump --mesh 0,0.5,1 --out ${WORK}/hopper_bad)
