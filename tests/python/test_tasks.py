@@ -166,3 +166,20 @@ def test_a_front_of_tasks_refuses_bad_input_naming_it():
         coopt.task_front("hopper_jump", "flight", 3)
     with pytest.raises(ValueError, match="not supported for it: knots"):
         coopt.task_front("cart_sprint_cruise", "cruise", 3, knots=11)
+
+
+def test_init_from_a_saved_solution_starts_at_its_optimum(cli, tmp_path):
+    # The command line's solution.json of the phases: every phase's trajectory and
+    # multipliers and the link's start the program at its optimum (0 iterations, as
+    # `coopt solve hopper_jump --init`), on the same design and jump.
+    code, _, err = cli("solve", "hopper_jump", "--out", tmp_path)
+    assert code == 0, err
+    r = coopt.solve("hopper_jump", init=tmp_path / "solution.json")
+    assert r.good and r.iterations <= 1
+    assert r.params["motor_mass"] == pytest.approx(0.59905, abs=1e-5)
+    assert r.tasks["flight"].state("y")[-1] == pytest.approx(0.743569874, abs=1e-9)
+    assert coopt.solve("hopper_jump", refine=1e-6).good  # each phase's own mesh, exact already
+    with pytest.raises(ValueError, match="not supported for a problem of several tasks yet"):
+        coopt.solve("hopper_jump", init=tmp_path / "solution.json", refine=1e-6)
+    with pytest.raises(ValueError, match="not of 'hopper_jump'|is not a solution of 'hopper_jump'"):
+        coopt.solve("hopper_jump", init=tmp_path / "push" / "solution.json")

@@ -8,6 +8,8 @@ from ._result import Result, SolveError
 # What a multi-task solve takes, as the command line's refusals (apps/coopt/tasks_command.cpp):
 # the collocation options are per task, given as settings ("knots", "task.NAME.knots").
 _TAKEN = ("settings", "tol", "max_iter", "hessian", "scaling", "print_level", "ipopt", "threads")
+# coopt.solve of such a problem takes a saved solution.json to start from, and --refine's options, too.
+_SOLVE_TAKEN = _TAKEN + ("init", "refine", "refine_max_iter", "refine_max_intervals")
 
 
 class TasksResult:
@@ -95,8 +97,8 @@ class TaskFront:
         return f"<coopt.TaskFront {self.task}: {len(self.points)} points, {'all' if self.good else 'not all'} verified>"
 
 
-def _refuse_untaken(name, options):
-    refused = sorted(set(options) - set(_TAKEN))
+def _refuse_untaken(name, options, taken=_TAKEN):
+    refused = sorted(set(options) - set(taken))
     if refused:
         raise ValueError(f"{name} is a problem of several tasks: not supported for it: {', '.join(refused)} "
                          f"(settings set the collocation options: 'knots', 'task.NAME.knots', ...)")
@@ -123,13 +125,14 @@ def solve_program(name, *, combination="weighted", check=True, **options):
     """coopt.solve of a problem of several tasks or phases (coopt.co_design_problems()), as
     `coopt solve NAME`:
     settings ({KEY: VALUE} as --set; ``task.NAME.KEY`` edits one task, ``KEY`` every task,
-    the design's keys and ``ipopt.*`` only unprefixed), threads, and Ipopt's options as
+    the design's keys and ``ipopt.*`` only unprefixed), threads, init (a saved solution.json
+    of the problem, or its folder), refine (and its limits) as --refine, and Ipopt's options as
     coopt.solve takes them (tol, max_iter, hessian, scaling, print_level, ipopt). Returns a
     TasksResult; with check=True a failed or unverified solve raises SolveError (its
     .result the TasksResult)."""
     if combination not in ("weighted", "worst-case"):
         raise ValueError(f"combination={combination!r}: expected weighted or worst-case")
-    _refuse_untaken(name, options)
+    _refuse_untaken(name, options, _SOLVE_TAKEN)
     request = solve_request(name, **options)
     try:
         native = _coopt.solve_program(request, combination)

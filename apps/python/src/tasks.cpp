@@ -1,5 +1,6 @@
 #include "tasks.h"
 
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -7,6 +8,9 @@
 #include "coopt/io/task_settings.h"
 #include "coopt/ipopt_options.h"
 #include "coopt/solver_status.h"
+#include "coopt/io/program_solution_reader.h"
+#include "coopt/io/solve_request.h"
+#include "coopt/study/mesh_refinement.h"
 #include "coopt/study/task_front.h"
 #include "problems.h"
 
@@ -59,7 +63,15 @@ std::shared_ptr<NativeTasks> solve(const io::SolveRequest& request, const std::s
   if (combination == "weighted") problem.combination = TaskCombination::kWeightedSum;
   else if (combination == "worst-case") problem.combination = TaskCombination::kWorstCase;
   else throw std::invalid_argument("combination '" + combination + "': expected weighted or worst-case");
-  study::ProgramReport report = study::solve(problem, options);
+  // init= of a saved solution.json (coopt/io/program_solution_reader.h), refine= as --refine.
+  if (!request.init_document.empty())
+    throw std::invalid_argument("init: " + request.problem + " starts from a saved solution.json of its own (a path)");
+  if (request.refine > 0.0 && !request.init.empty())
+    throw std::invalid_argument("init with refine: not supported for a problem of several tasks yet");
+  std::optional<study::ProgramStart> start;
+  if (!request.init.empty()) start = io::readProgramSolution(request.init, problem);
+  study::ProgramReport report = request.refine > 0.0 ? study::refineMesh(problem, options, io::refinementOf(request))
+                                                     : study::solve(problem, options, start ? &*start : nullptr);
   if (report.solver.status == SolverStatus::kInvalidOption) throw std::invalid_argument(report.solver.message);
   return std::make_shared<NativeTasks>(std::move(problem), std::move(options), std::move(report));
 }
