@@ -10,7 +10,7 @@ endif()
 add_executable(coopt main.cpp solve_args.cpp plot_runner.cpp
                multistart_command.cpp multistart_report.cpp study_merge.cpp sweep_command.cpp study_jobs.cpp
                pareto_command.cpp point_files.cpp job_hint.cpp interrupt.cpp
-               study_manifest.cpp study_resume.cpp tasks_command.cpp phases_command.cpp task_files.cpp task_front_command.cpp task_options.cpp)
+               study_manifest.cpp study_resume.cpp tasks_command.cpp phases_command.cpp task_files.cpp task_front_command.cpp program_notes.cpp)
 target_compile_definitions(coopt PRIVATE COOPT_PYTHON="${COOPT_PYTHON}"
                            COOPT_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/apps/plot/coopt_plot.py"
                            COOPT_SOURCE_MULTISTART_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/apps/plot/multistart_plot.py"

@@ -9,15 +9,15 @@
 #include "exit_code.h"
 #include "plot_runner.h"
 #include "task_files.h"
-#include "task_options.h"
+#include "program_notes.h"
 
 namespace coopt {
 
-int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const study::ProgramStart* start,
-              const SolveArgs& args, std::ostream& out) {
+int runPhases(const io::ProgramSetup& setup, const SolveArgs& args, std::ostream& out) {
+  const CoDesignProblem& problem = setup.problem;
   const std::string& directory = args.out;
   const bool plot = args.plot;
-  const study::ProgramReport r = solveOrRefine(problem, options, start, args);
+  const study::ProgramReport r = io::solvePrepared(setup, args);
   const TrajectoryProblem& first = problem.tasks.front().problem;
   char line[256];
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " phases, "

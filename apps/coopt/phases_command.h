@@ -8,16 +8,15 @@
 #include <string>
 
 #include "coopt/co_design_problem.h"
+#include "coopt/io/program_request.h"
 #include "coopt/study/solve.h"
 #include "solve_args.h"
 
 namespace coopt {
 
 /// Exit code (exit_code.h): solved and verified, a solve failed, not verified, interrupted.
-/// With plot, each phase's figures too (as coopt plot DIR/PHASE). From `start` if given
-/// (--init: a saved solution of the problem, coopt/io/program_solution_reader.h).
-/// With args.refine, each phase's mesh refined to it.
-int runPhases(const CoDesignProblem& problem, const study::SolveOptions& options, const study::ProgramStart* start,
-              const SolveArgs& args, std::ostream& out);
+/// With args.plot, each phase's figures too (as coopt plot DIR/PHASE); from the setup's
+/// start (--init), or with args.refine each phase's mesh refined (io::solvePrepared).
+int runPhases(const io::ProgramSetup& setup, const SolveArgs& args, std::ostream& out);
 
 }  // namespace coopt

@@ -10,22 +10,25 @@
 #include "coopt/study/task_front.h"
 #include "exit_code.h"
 #include "task_files.h"
-#include "task_options.h"
+#include "coopt/io/program_request.h"
 
 namespace coopt {
 
 int runTaskFront(const MultiTaskEntry& entry, const SolveArgs& a, const ParetoSpec& spec) {
   const size_t comma = spec.objectives.find(',');
   const std::string first = spec.objectives.substr(0, comma), second = comma == std::string::npos ? "" : spec.objectives.substr(comma + 1);
-  if (second.empty() || first == second || spec.to || !spec.emit_jobs.empty() || spec.resume) {
+  if (second.empty() || first == second || spec.to || !spec.emit_jobs.empty() || spec.resume || !a.init.empty() ||
+      a.refine > 0.0) {
     std::cerr << "coopt: pareto of " << entry.name << " takes --objectives A,B with two of its tasks (B's front against "
-              << "the others) and --points; --to, --emit-jobs and --resume are not supported for it yet\n";
+              << "the others) and --points; --to, --emit-jobs, --resume, --init and --refine are not supported for it yet\n";
     return kBadInput;
   }
   CoDesignProblem problem;
   study::SolveOptions options;
   try {
-    prepareTasks(entry, a, problem, options);
+    io::ProgramSetup setup = io::prepareProgram(entry, a);
+    problem = std::move(setup.problem);
+    options = std::move(setup.options);
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "coopt/io/program_request.h"
 #include "coopt/io/program_solution_reader.h"
 #include "coopt/io/solve_request.h"
 #include "coopt/io/tasks_file.h"
@@ -14,7 +15,7 @@
 #include "exit_code.h"
 #include "phases_command.h"
 #include "task_files.h"
-#include "task_options.h"
+#include "program_notes.h"
 
 namespace coopt {
 namespace {
@@ -46,22 +47,22 @@ std::string design(const TrajectoryProblem& p, const Eigen::VectorXd& params) {
 }  // namespace
 
 int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out) {
-  CoDesignProblem problem;
-  study::SolveOptions options;
-  std::optional<study::ProgramStart> starts[2];  // --init's, for each combination
+  io::ProgramSetup setups[2];  // weighted and worst case, each with --init's start of its own section
   try {
-    prepareTasks(entry, a, problem, options);
-    for (int c = 0; c < 2 && !a.init.empty(); ++c) {
-      problem.combination = c == 0 ? TaskCombination::kWeightedSum : TaskCombination::kWorstCase;
-      if (c == 0 || !problem.phased()) starts[c] = io::readProgramSolution(a.init, problem);
+    setups[0] = io::prepareProgram(entry, a);
+    for (int c = 0; c < 2; ++c) {
+      if (c == 1) setups[1] = setups[0];
+      setups[c].problem.combination = c == 0 ? TaskCombination::kWeightedSum : TaskCombination::kWorstCase;
+      if (!a.init.empty() && (c == 0 || !setups[0].problem.phased()))
+        setups[c].start = io::readProgramSolution(a.init, setups[c].problem);
     }
-    problem.combination = TaskCombination::kWeightedSum;
   } catch (const std::invalid_argument& e) {
     std::cerr << "coopt: " << e.what() << "\n";
     return kBadInput;
   }
-  if (problem.phased())  // one trajectory: no price of sharing
-    return runPhases(problem, options, starts[0] ? &*starts[0] : nullptr, a, out);
+  CoDesignProblem& problem = setups[0].problem;
+  const study::SolveOptions& options = setups[0].options;
+  if (problem.phased()) return runPhases(setups[0], a, out);  // one trajectory: no price of sharing
   const TrajectoryProblem& first = problem.tasks.front().problem;
   out << "problem       " << problem.name << " (" << problem.tasks.size() << " tasks sharing "
       << first.plant->numParams() << " design parameters)\n";
@@ -69,9 +70,9 @@ int runTasks(const MultiTaskEntry& entry, const SolveArgs& a, std::ostream& out)
   bool short_of_tolerance = false;  // a refinement stopped at its limit: no solution.json
   study::ProgramReport reports[2];
   for (int c = 0; c < 2; ++c) {
-    problem.combination = c == 0 ? TaskCombination::kWeightedSum : TaskCombination::kWorstCase;
+    problem.combination = setups[c].problem.combination;  // the one printed and priced below
     study::ProgramReport& r = reports[c];
-    r = solveOrRefine(problem, options, starts[c] ? &*starts[c] : nullptr, a);
+    r = io::solvePrepared(setups[c], a);
     out << toString(problem.combination) << (c == 0 ? "      " : "    ") << r.solver.message << ", "
         << r.solver.iterations << " iterations in " << r.solver.wall_time << " s" << startNote(r) << "\n";
     if (r.params.size()) out << "  design      " << design(first, r.params) << "\n";

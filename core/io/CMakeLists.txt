@@ -9,6 +9,7 @@ coopt_add_library(coopt_io io SOURCES
   src/outcome_file.cpp
   src/outcome_reader.cpp
   src/problem_description.cpp
+  src/program_request.cpp
   src/program_solution_reader.cpp
   src/settings.cpp
   src/solution_files.cpp

@@ -179,7 +179,7 @@ def test_init_from_a_saved_solution_starts_at_its_optimum(cli, tmp_path):
     assert r.params["motor_mass"] == pytest.approx(0.59905, abs=1e-5)
     assert r.tasks["flight"].state("y")[-1] == pytest.approx(0.743569874, abs=1e-9)
     assert coopt.solve("hopper_jump", refine=1e-6).good  # each phase's own mesh, exact already
-    with pytest.raises(ValueError, match="not supported for a problem of several tasks yet"):
+    with pytest.raises(ValueError, match="not supported for it yet: --init with --refine"):
         coopt.solve("hopper_jump", init=tmp_path / "solution.json", refine=1e-6)
     with pytest.raises(ValueError, match="not of 'hopper_jump'|is not a solution of 'hopper_jump'"):
         coopt.solve("hopper_jump", init=tmp_path / "push" / "solution.json")

@@ -8,9 +8,8 @@
 #include "coopt/io/task_settings.h"
 #include "coopt/ipopt_options.h"
 #include "coopt/solver_status.h"
+#include "coopt/io/program_request.h"
 #include "coopt/io/program_solution_reader.h"
-#include "coopt/io/solve_request.h"
-#include "coopt/study/mesh_refinement.h"
 #include "coopt/study/task_front.h"
 #include "problems.h"
 
@@ -31,54 +30,38 @@ std::vector<std::string> NativeTasks::paramNames() const {
 
 namespace {
 
-// The registry's problem with the request's settings, and the options of its shared solves,
-// as the command line builds them: collocation unset (each task's own defaults, the
-// settings' edits among them), the settings, then the raw Ipopt options after them.
-std::pair<CoDesignProblem, study::SolveOptions> prepared(const io::SolveRequest& request, const StopToken& stop) {
+// The registry's problem prepared by the request, as the command line prepares it
+// (io::prepareProgram).
+io::ProgramSetup prepared(const io::SolveRequest& request, const StopToken& stop) {
   const MultiTaskEntry* entry = registry().findTasks(request.problem);
   if (!entry && registry().find(request.problem))
     throw std::invalid_argument(request.problem + " is a problem of one task: coopt.solve solves it");
   if (!entry)
     throw std::invalid_argument("unknown problem of several tasks '" + request.problem +
                                 "' (coopt.co_design_problems() lists them)");
-  CoDesignProblem problem = entry->make();
-  validate(problem);
-  study::SolveOptions options;
-  options.ipopt = request.ipopt;
-  if (request.threads < 0) throw std::invalid_argument("threads must be 0 (the hardware's) or more");
-  options.threads = request.threads;
-  std::vector<io::Setting> settings;
-  for (const std::string& text : request.set) settings.push_back(io::parseSetting(text));
-  io::applyTaskSettings(settings, problem, options);
-  for (const std::string& r : request.raw) options.ipopt.raw.push_back(parseRawOption(r));
-  options.stop = stop;
-  return {std::move(problem), std::move(options)};
+  io::SolveRequest with_stop = request;
+  with_stop.stop = stop;
+  return io::prepareProgram(*entry, with_stop);
 }
 
 }  // namespace
 
 std::shared_ptr<NativeTasks> solve(const io::SolveRequest& request, const std::string& combination,
                                         const StopToken& stop) {
-  auto [problem, options] = prepared(request, stop);
-  if (combination == "weighted") problem.combination = TaskCombination::kWeightedSum;
-  else if (combination == "worst-case") problem.combination = TaskCombination::kWorstCase;
+  io::ProgramSetup s = prepared(request, stop);
+  if (combination == "weighted") s.problem.combination = TaskCombination::kWeightedSum;
+  else if (combination == "worst-case") s.problem.combination = TaskCombination::kWorstCase;
   else throw std::invalid_argument("combination '" + combination + "': expected weighted or worst-case");
-  // init= of a saved solution.json (coopt/io/program_solution_reader.h), refine= as --refine.
-  if (!request.init_document.empty())
-    throw std::invalid_argument("init: " + request.problem + " starts from a saved solution.json of its own (a path)");
-  if (request.refine > 0.0 && !request.init.empty())
-    throw std::invalid_argument("init with refine: not supported for a problem of several tasks yet");
-  std::optional<study::ProgramStart> start;
-  if (!request.init.empty()) start = io::readProgramSolution(request.init, problem);
-  study::ProgramReport report = request.refine > 0.0 ? study::refineMesh(problem, options, io::refinementOf(request))
-                                                     : study::solve(problem, options, start ? &*start : nullptr);
+  validate(s.problem);
+  if (!request.init.empty()) s.start = io::readProgramSolution(request.init, s.problem);  // the combination's section
+  study::ProgramReport report = io::solvePrepared(s, request);
   if (report.solver.status == SolverStatus::kInvalidOption) throw std::invalid_argument(report.solver.message);
-  return std::make_shared<NativeTasks>(std::move(problem), std::move(options), std::move(report));
+  return std::make_shared<NativeTasks>(std::move(s.problem), std::move(s.options), std::move(report));
 }
 
 std::vector<NativeFrontPoint> taskFront(const io::SolveRequest& request, const std::string& task, int points,
                                         bool continuation, const StopToken& stop) {
-  auto [problem, options] = prepared(request, stop);
+  auto [problem, options, start] = prepared(request, stop);
   const study::TaskFront front = study::taskFront(problem, task, points, options, continuation);
   std::vector<NativeFrontPoint> out;
   for (const study::TaskFrontPoint& p : front.points) {
