@@ -4,12 +4,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "coopt/io/settings.h"
-#include "coopt/io/task_settings.h"
-#include "coopt/ipopt_options.h"
-#include "coopt/solver_status.h"
 #include "coopt/io/program_request.h"
 #include "coopt/io/program_solution_reader.h"
+#include "coopt/solver_status.h"
 #include "coopt/study/task_front.h"
 #include "problems.h"
 
