@@ -20,7 +20,7 @@
 //
 // A mechanism, H(q, p) qdd + N(q, qd, p) = tau(q, qd, u, p), is better written as those three
 // functions and wrapped in ManipulatorPlant<Functor> (manipulator_plant.h): the same exact
-// derivatives, several times cheaper (the bat's Hessian: 6.4 us against 25.2 us, benchmarks/README.md).
+// derivatives, several times cheaper (benchmarks/README.md measures the bat's Hessian both ways).
 //
 // Pitfalls:
 //  1. Design parameters p are T-typed arguments, never double members: a member would be

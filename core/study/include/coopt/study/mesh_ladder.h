@@ -9,7 +9,7 @@
 // more than 8 times the neighbour's own move, is retried from the problem's guess, and
 // the lower objective kept. This keeps the rungs on the branch
 // the default mesh finds: the bat perch has several local optima (lgl5 on 320 intervals,
-// warm-started from 160, converges to 334 ms beside 265.8), and a mesh that leaves the
+// warm-started from 160, lands on another; docs/design-studies.md lists them), and a mesh that leaves the
 // branch would measure the distance between two optima, not a discretisation error. A
 // rung that still moved that far is marked off the branch and left out of the fits.
 #pragma once

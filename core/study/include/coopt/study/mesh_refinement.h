@@ -30,7 +30,7 @@
 // kNearbyOptimum, coopt/study/solve.h; with the pass's multipliers carried over, a moved
 // start under Ipopt's adaptive barrier): Ipopt's barrier starts small, not at its default
 // 0.1, which would first push the point off every active bound and can land it on another
-// local optimum (the bat's 276.6 ms beside 265.8). A warm pass that fails, or whose
+// local optimum (docs/design-studies.md lists the bat's). A warm pass that fails, or whose
 // objective moves by more than branch_jump relative, is solved again from the problem's
 // guess, and the lower converged objective kept (the mesh ladder's rule, coopt/study/
 // mesh_ladder.h).
